@@ -10,6 +10,7 @@ dependencies:
   - scipy==1.17.1
   - matplotlib==3.11.2
   - ipywidgets==8.1.9
+  - ipympl==0.10.0
   - jupyterlab==4.6.7
   - ipykernel==7.4.0
   - nbconvert==7.18.0

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Set up the workbook's environment (a virtual environment in .venv with the pinned
 # requirements) and run one of:
-#   bash workbook.sh lab       open JupyterLab on the start page, notebooks/00-start.ipynb
+#   bash workbook.sh lab       open JupyterLab on your working copy of the notebooks, work/ (git ignores it;
+#                              made from notebooks/ once; 'lab --fresh' remakes it, the old one kept in work.previous/)
+#   bash workbook.sh app       the explorer as a web app (Voila), app/explorer.ipynb
 #   bash workbook.sh test      run every test: ruff, the unit tests and strict nbval on the notebooks
 #   bash workbook.sh execute   re-execute every notebook in place (after a change that moves a number)
 #   bash workbook.sh setup     only create or update the environment
@@ -62,9 +64,20 @@ case "$cmd" in
         setup ;;
     lab)
         setup
+        # Reading and running the notebooks changes them (outputs, widget state): do it in a copy.
+        if [ "${1:-}" = "--fresh" ]; then
+            shift
+            if [ -d work ]; then rm -rf work.previous; mv work work.previous; fi
+        fi
+        [ -d work ] || cp -r notebooks work
         extra=()
         [ "$(id -u)" = 0 ] && extra+=(--allow-root)   # JupyterLab refuses root without it (containers)
-        exec "$VENV/bin/jupyter" lab notebooks/00-start.ipynb "${extra[@]}" "$@" ;;
+        exec "$VENV/bin/jupyter" lab --ServerApp.root_dir=work --LabApp.default_url=/lab/tree/00-start.ipynb \
+            "${extra[@]}" "$@" ;;
+    app)
+        setup
+        # voila.json (read from this directory) ends the kernel of a closed page within a minute.
+        exec "$VENV/bin/voila" app/explorer.ipynb "$@" ;;
     test)
         setup
         "$VENV/bin/ruff" check .
@@ -77,7 +90,7 @@ case "$cmd" in
             "$VENV/bin/jupyter" nbconvert --to notebook --execute --inplace \
             --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.kernel_name=python3 "${notebooks[@]}" "$@" ;;
     *)
-        sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
+        sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
         [ -z "$cmd" ] || die "unknown command '$cmd'"
         exit 2 ;;
 esac

@@ -1,66 +1,149 @@
 """The interactive explorer: the order p, the static condition, the data source and the matrix element,
-with the pole map, the Bode plot against the vortex method and the table of poles.
+with the pole map, the Bode plot against the source's own reference and the table of poles.
 
 `explorer_state` is a plain function that computes everything the widgets show (tested without any
-widgets); `draw_state` draws it; `explorer()` puts ipywidgets on top.
+widgets); `ExplorerFigure` draws it once and then moves its artists in place; `explorer()` puts
+ipywidgets and two live ipympl canvases on top.
+
+The data sources are a registry, `SOURCES`: a new source is one `DataSource` entry with its data and
+its own reference (`register`).  A source whose reference comes from another computation (the printed
+Table 1 against our lattice) names that reference's data too, and the explorer draws the same model
+built from it, so the gap between the two model curves reads as what it is: a difference in the data.
 """
 
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import lru_cache
 
 import numpy as np
 
 from . import paper, reproduce
+from .aerodata import AeroData
 from .model import FiniteStateModel, build_model
-from .realization import IllConditionedWarning, max_order
+from .realization import IllConditionedWarning, max_order, required_markov
 
-__all__ = ["SOURCES", "ExplorerState", "explorer_state", "draw_state", "explorer", "slider"]
-
-#: Data sources: the printed Table 1, or our lattice on a grid (nc x ns on the semispan).
-SOURCES = {
-    "printed Table 1": None,
-    "our lattice, 10 x 15": (10, 15),
-    "our lattice, 20 x 30 (default)": (20, 30),
-    "our lattice, 40 x 30": (40, 30),
-}
-#: The reference ("vortex method") always comes from a lattice: for the printed Table 1, the default grid.
-REFERENCE_GRID = reproduce.EXAMPLE_GRID
-K = np.logspace(-2, 1, 121)
+__all__ = ["DataSource", "Reference", "SOURCES", "register", "source_data", "source_reference", "DEFAULT_SOURCE",
+           "ExplorerState", "explorer_state", "Frame", "explorer_frame", "ExplorerFigure", "draw_state", "explorer",
+           "slider"]
 
 
-@lru_cache(maxsize=8)
-def source_data(source: str):
-    """The AeroData of a source (cached in memory; the lattice's also on disk)."""
-    if source not in SOURCES:
-        raise ValueError(f"unknown data source {source!r}; choose one of {list(SOURCES)}")
-    grid = SOURCES[source]
-    if grid is None:
-        return paper.table1()
-    from .modes import paper_modes
-    from .vlm import aero_data
+@dataclass(frozen=True)
+class Reference:
+    """The curve a source's models are drawn against: A(k) (len(k), m, m) at reduced frequencies k.
 
-    # Up to six Markov parameters, as many as the grid's time response supports (error <= 10 %).
-    full = aero_data(reproduce.example_wing(grid), paper_modes(), n_markov=6, max_error=np.inf)
-    errors = [full.meta["relative_error"][f"Phi^({n})(0+)"] for n in range(6)]
-    n = int(np.sum(np.cumprod(np.array(errors) <= 0.1)))
-    return full.replace(markov=full.markov[:n], precision=max(max(errors[:n]), np.finfo(float).eps))
+    data: the AeroData of the same computation as the reference, when it is not the source's own
+    data (None when the source and its reference come from one computation).
+    """
+
+    label: str
+    k: np.ndarray
+    A: np.ndarray
+    data: AeroData | None = None
 
 
-@lru_cache(maxsize=8)
-def reference(grid):
-    """(k, A_ref): the lattice's harmonic solution on `grid` at the explorer's reference frequencies."""
+@dataclass(frozen=True)
+class DataSource:
+    """One entry of the explorer's registry.
+
+    name: the dropdown's label; phrase: how a sentence names it ("the printed Table 1");
+    data: a function returning its AeroData; reference: a function returning its `Reference`;
+    method: the realization `build_model` uses ("svd" for data whose S0 is singular, as in 2-D).
+    """
+
+    name: str
+    phrase: str
+    data: Callable[[], AeroData]
+    reference: Callable[[], Reference]
+    method: str = "hankel"
+
+
+#: The registry, in the dropdown's order.
+SOURCES: dict[str, DataSource] = {}
+_data_cache: dict = {}
+_reference_cache: dict = {}
+_frame_cache: dict = {}
+
+
+def register(source: DataSource) -> DataSource:
+    """Add (or replace) a data source of the explorer."""
+    if not isinstance(source, DataSource):
+        raise TypeError(f"register needs a DataSource; got {type(source).__name__}")
+    SOURCES[source.name] = source
+    _data_cache.pop(source.name, None)
+    _reference_cache.pop(source.name, None)
+    _frame_cache.clear()
+    return source
+
+
+def _check_source(name: str) -> DataSource:
+    if name not in SOURCES:
+        raise ValueError(f"unknown data source {name!r}; choose one of {list(SOURCES)}")
+    return SOURCES[name]
+
+
+def source_data(name: str) -> AeroData:
+    """The AeroData of a registered source (kept in memory; the lattice's also on disk)."""
+    source = _check_source(name)
+    if name not in _data_cache:
+        _data_cache[name] = source.data()
+    return _data_cache[name]
+
+
+def source_reference(name: str) -> Reference:
+    """The `Reference` of a registered source (kept in memory)."""
+    source = _check_source(name)
+    if name not in _reference_cache:
+        _reference_cache[name] = source.reference()
+    return _reference_cache[name]
+
+
+def _lattice_reference(grid, label: str, with_data: bool = False) -> Reference:
+    """The vortex method (the lattice's harmonic solution) on `grid` at the figures' reference points."""
     from .modes import paper_modes
     from .vlm import harmonic
 
-    return reproduce.REFERENCE_K, harmonic(reproduce.example_wing(grid), paper_modes(), reproduce.REFERENCE_K)
+    k = reproduce.REFERENCE_K
+    A = harmonic(reproduce.example_wing(grid), paper_modes(), k)
+    return Reference(label, k, A, _lattice_data(grid, 6) if with_data else None)
+
+
+def _lattice_data(grid, n_markov: int) -> AeroData:
+    # The producer (aero_data) refuses a count that the grid's time response does not support.
+    return reproduce.example_data(grid, n_markov=n_markov)
+
+
+def _lattice_source(grid, n_markov: int, default: bool = False) -> DataSource:
+    nc, ns = grid
+    return DataSource(
+        name=f"our lattice, {nc} x {ns}" + (" (default)" if default else ""),
+        phrase=f"our lattice on the {nc} x {ns} grid",
+        data=lambda: _lattice_data(grid, n_markov),
+        reference=lambda: _lattice_reference(grid, f"vortex method ({nc} x {ns})"))
+
+
+DEFAULT_SOURCE = "our lattice, 20 x 30 (default)"
+_REF = reproduce.EXAMPLE_GRID
+register(_lattice_source((20, 30), 6, default=True))
+register(_lattice_source((10, 15), 4))
+register(_lattice_source((40, 30), 6))
+# The paper prints no vortex-method numbers, only Figs. 2-6: Table 1 is drawn against our lattice's
+# reference, with the same model from our lattice's data beside it.
+register(DataSource(
+    name="printed Table 1", phrase="the printed Table 1", data=paper.table1,
+    reference=lambda: _lattice_reference(_REF, f"vortex method (our lattice {_REF[0]} x {_REF[1]}, not the paper's)",
+                                         with_data=True)))
 
 
 @dataclass
 class ExplorerState:
-    """What the explorer shows for one setting of its controls."""
+    """What the explorer shows for one setting of its controls.
+
+    curves: (label, values) of the 0th-order curve, the model and, for a source drawn against another
+    computation's reference, the same model from that reference's data (its label says so).
+    """
 
     source: str
     p: int
@@ -70,20 +153,36 @@ class ExplorerState:
     model: FiniteStateModel | None
     message: str
     k: np.ndarray
-    curves: list = field(default_factory=list)       # (label, values) of the model and the 0th order
+    curves: list = field(default_factory=list)
     reference: tuple | None = None                   # (label, k_ref, values)
     poles: np.ndarray = field(default_factory=lambda: np.zeros(0, complex))
+    mismatch: str | None = None                       # label of the data-mismatch curve, if drawn
 
     @property
     def stable(self) -> bool | None:
         return None if self.model is None else self.model.is_stable()
+
+    @property
+    def summary(self) -> str:
+        """One sentence on the model, then the notes."""
+        if self.model is None:
+            return f"Not available. {self.message}"
+        if self.model.order == 0:
+            head = "The 0th-order (nonmemory) model has no augmented states and no poles."
+        else:
+            order = self.model.name.split(",")[0].replace(" order", "-order")
+            verdict = "stable" if self.stable else "UNSTABLE: a pole lies in the right half plane"
+            head = (f"The {order} model{' with the static condition' if self.static else ''} "
+                    f"(N = {self.model.order} augmented states) is {verdict}.")
+        return f"{head} {self.message}".strip()
 
     def pole_table(self) -> list:
         """Rows (number, real part, imaginary part, stable) of the poles, as text."""
         return [(i + 1, f"{z.real:.4f}", f"{z.imag:.4f}", "yes" if z.real < 0 else "NO")
                 for i, z in enumerate(self.poles)]
 
-    def pole_table_html(self) -> str:
+    def poles_html(self) -> str:
+        """The table of poles as HTML (a sentence instead where no model is available)."""
         if self.model is None:
             return f"<p class='aw-message'><b>Not available.</b> {self.message}</p>"
         cell = "style='padding: 0 14px; text-align: right'"
@@ -91,115 +190,410 @@ class ExplorerState:
                 f"<th {cell}>stable</th></tr></thead><tbody>")
         body = "".join(f"<tr><td {cell}>{n}</td><td {cell}>{re}</td><td {cell}>{im}</td><td {cell}>{st}</td></tr>"
                        for n, re, im, st in self.pole_table())
-        verdict = "stable" if self.stable else "UNSTABLE: a pole in the right half plane"
-        summary = f"<p><b>{self.model.name}</b> (N = {self.model.order}): {verdict}. {self.message}</p>"
-        return summary + head + body + "</tbody></table>"
+        return head + body + "</tbody></table>"
+
+    def pole_table_html(self) -> str:
+        """The summary sentence and the table of poles."""
+        if self.model is None:
+            return self.poles_html()
+        return f"<p>{self.summary}</p>" + self.poles_html()
 
 
-def explorer_state(source: str = "printed Table 1", p: int = 1, static: bool = False, element=(0, 0),
+def _build(data: AeroData, p: int, static: bool, method: str = "hankel"):
+    """The model, and whether its Hankel matrix was reported ill-conditioned."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", IllConditionedWarning)
+        model = build_model(data, p, static, method=method)
+    return model, any(issubclass(w.category, IllConditionedWarning) for w in caught)
+
+
+def _available(data: AeroData, p: int, static: bool) -> bool:
+    if static and data.minus_int_phi is None:
+        return False
+    return data.n_markov >= required_markov(p, static)
+
+
+def _percent(x: float) -> str:
+    return f"{x:.0%}" if x >= 0.1 else f"{x:.1%}" if x >= 0.001 else "< 0.1 %"
+
+
+def explorer_state(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, element=(0, 0),
                    k=None) -> ExplorerState:
     """Build the model for the controls and collect what the explorer draws.
 
     An impossible combination (more Markov parameters than the source holds) comes back with
     model None and a message saying why, never as an exception.
     """
+    spec = _check_source(source)
     data = source_data(source)
-    i, j = (int(e) for e in element)
+    ref = source_reference(source)
+    try:
+        i, j = (int(e) for e in element)
+    except (TypeError, ValueError):
+        raise ValueError(f"element must be a pair (i, j) of mode indices; got {element!r}") from None
     if not (0 <= i < data.m and 0 <= j < data.m):
         raise ValueError(f"element must index the {data.m} x {data.m} matrix; got {element!r}")
-    k = K if k is None else np.asarray(k, dtype=float)
-    k_ref, A_ref = reference(SOURCES[source] or REFERENCE_GRID)
-    grid_text = f" (our lattice, {REFERENCE_GRID[0]} x {REFERENCE_GRID[1]})"
-    ref_label = "vortex method" + ("" if SOURCES[source] else grid_text)
-    zeroth = build_model(data, 0)
-    state = ExplorerState(source, int(p), bool(static), (i, j), data.mode_names, None, "", k,
-                          curves=[("0th order", zeroth.frequency_response(k)[:, i, j])],
-                          reference=(ref_label, k_ref, A_ref[:, i, j]))
-    top = max_order(data.n_markov, static)
-    if p > top:
-        need = 2 * p - 1 if static else 2 * p
-        state.message = (f"p = {p}{' with the static condition' if static else ''} needs {need} Markov parameters; "
-                         f"the {source} holds {data.n_markov}, enough for p <= {top}.")
-        return state
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", IllConditionedWarning)
-        model = build_model(data, p, static)
-    state.model = model
-    state.poles = model.poles()
-    ill = [w for w in caught if issubclass(w.category, IllConditionedWarning)]
-    if ill:
-        state.message = f"cond(S0) = {model.cond_S0:.2g}: the poles are sensitive to the data (notebook 03)."
-    if p > 0:
-        state.curves.append((model.name, model.frequency_response(k)[:, i, j]))
+    k = reproduce.FIGURE_K if k is None else np.asarray(k, dtype=float)
+    p, static = int(p), bool(static)
+    state = ExplorerState(source, p, static, (i, j), data.mode_names, None, "", k,
+                          curves=[("0th order", build_model(data, 0).frequency_response(k)[:, i, j])],
+                          reference=(ref.label, ref.k, ref.A[:, i, j]))
+    notes, model, ill = [], None, False
+    if not _available(data, p, static):
+        need = required_markov(p, static)
+        cond = " with the static condition" if static else ""
+        if static and data.minus_int_phi is None:
+            notes.append(f"The static condition needs -int Phi dt, which {spec.phrase} does not give.")
+        else:
+            notes.append(f"p = {p}{cond} needs {need} Markov parameters, but {spec.phrase} holds {data.n_markov}: "
+                         f"choose p <= {max_order(data.n_markov, static)}.")
+    else:
+        try:
+            model, ill = _build(data, p, static, spec.method)
+        except ValueError as exc:          # e.g. a singular Hankel matrix: said, not raised
+            notes.append(f"The realization fails: {str(exc).rstrip('.')}.")
+    if model is not None:
+        state.model, state.poles = model, model.poles()
+        if p > 0:
+            state.curves.append((model.name, model.frequency_response(k)[:, i, j]))
+        if ill:
+            notes.append(f"cond(S0) = {model.cond_S0:.2g}, so the poles are sensitive to the data (notebook 03).")
+        if ref.data is None:
+            A_ref = model.frequency_response(ref.k)[:, i, j]
+            err = reproduce.band_errors(A_ref, ref.A[:, i, j], ref.k)
+            notes.append("Against its reference this model is off by " + ", ".join(
+                f"{_percent(e)} at {band}" for band, e in err.items()) + ".")
+    if ref.data is not None:
+        # The same model from the reference's own data: the gap to it is data, not model error.
+        both = state.model is not None and _available(ref.data, p, static)
+        q, s = (p, static) if both else (0, False)
+        twin, _ = _build(ref.data, q, s)
+        state.mismatch = f"{'same model' if q else '0th order'}, from the reference's data"
+        state.curves.append((state.mismatch, twin.frequency_response(k)[:, i, j]))
+        ours = state.model if both else build_model(data, 0)
+        gap = reproduce.band_errors(ours.frequency_response(ref.k)[:, i, j], twin.frequency_response(ref.k)[:, i, j],
+                                    ref.k)
+        notes.append(f"The reference comes from another computation than {spec.phrase}: the gap between the "
+                     f"{'0th-order' if q == 0 else 'two model'} curves is a difference in the data "
+                     f"(up to {_percent(gap[reproduce.BANDS[0][0]])} at {reproduce.BANDS[0][0]} in this element), "
+                     "not model error.")
+    state.message = " ".join(notes)
     return state
+
+
+@dataclass(frozen=True)
+class Frame:
+    """Axis limits that hold every model of one source and element, so that the axes stay put
+    while p and the static condition change (and a live figure only redraws its curves)."""
+
+    re: tuple
+    im: tuple
+    amplitude: tuple
+    phase: tuple
+    db: bool
+
+
+def _amplitude(v, db: bool):
+    return 20 * np.log10(np.abs(v)) if db else np.abs(v)
+
+
+def _phase(v):
+    return np.degrees(np.unwrap(np.angle(v)))
+
+
+def _span(values, around=None, pad: float = 0.06) -> tuple:
+    lo, hi = float(np.min(values)), float(np.max(values))
+    if around is not None:     # no wild curve (an unstable model's) may squash the reference
+        a_lo, a_hi = float(np.min(around)), float(np.max(around))
+        reach = 0.6 * max(a_hi - a_lo, 1e-9)
+        lo, hi = max(lo, a_lo - reach), min(hi, a_hi + reach)
+    d = max(hi - lo, 1e-9)
+    return lo - pad * d, hi + pad * d
+
+
+def explorer_frame(source: str, element) -> Frame:
+    """The axis limits for `source` and `element` over every model the source supports."""
+    key = (source, tuple(int(e) for e in element), id(source_data(source)))
+    if key in _frame_cache:
+        return _frame_cache[key]
+    data, ref = source_data(source), source_reference(source)
+    i, j = key[1]
+    k = reproduce.FIGURE_K
+    db = (i, j) == (0, 0)
+    datasets = [data] + ([ref.data] if ref.data is not None else [])
+    curves, poles = [build_model(data, 0).frequency_response(k)[:, i, j]], [np.zeros(0)]
+    for d in datasets:
+        for p in range(1, max_order(d.n_markov, True) + 1):
+            for static in (False, True):
+                if _available(d, p, static):
+                    try:
+                        model, _ = _build(d, p, static, SOURCES[source].method if d is data else "hankel")
+                    except ValueError:
+                        continue
+                    curves.append(model.frequency_response(k)[:, i, j])
+                    if d is data:
+                        poles.append(model.poles())
+    lam = np.concatenate(poles)
+    re_min = min(-0.5, 1.1 * np.min(lam.real, initial=0))
+    re_max = max(0.45 * abs(re_min), 1.3 * np.max(lam.real, initial=0))
+    im_max = max(0.3, 1.3 * np.max(np.abs(lam.imag), initial=0))
+    r = ref.A[:, i, j]
+    frame = Frame((re_min, re_max), (-im_max, im_max),
+                  _span(np.concatenate([_amplitude(c, db) for c in curves] + [_amplitude(r, db)]), _amplitude(r, db)),
+                  _span(np.concatenate([_phase(c) for c in curves] + [_phase(r)]), _phase(r)), db)
+    _frame_cache[key] = frame
+    return frame
+
+
+class ExplorerFigure:
+    """The explorer's two panels, drawn once; `update(state)` moves the artists in place.
+
+    poles_ax: the pole map; bode_axes: (amplitude, phase).  They may live on one figure
+    (`draw_state`) or on two (the live explorer, so that narrow screens can stack them).  The axes
+    are fixed for a source and element (`explorer_frame`); with `animated=True` the curves that
+    depend on p and the static condition are drawn over a saved background (blitting), so that
+    moving a slider redraws only them.
+    """
+
+    def __init__(self, poles_ax, bode_axes, animated: bool = False):
+        self.ax_poles, (self.ax_amp, self.ax_phase) = poles_ax, bode_axes
+        self.animated = animated
+        self.frame_key = None
+        ax = self.ax_poles
+        ax.axvspan(0, 1e6, color="#c0392b", alpha=0.08, lw=0, label="right half plane (unstable)")
+        ax.axvline(0, color="0.3", lw=0.8)
+        dyn = dict(animated=animated)
+        (self.poles,) = ax.plot([], [], "x", ms=8, mew=1.6, color="C0", label="poles of the model", zorder=3, **dyn)
+        (self.rings,) = ax.plot([], [], "o", mfc="none", mec="#c0392b", ms=16, mew=1.2, zorder=2,
+                                label="unstable pole", **dyn)
+        self.empty = ax.text(0.5, 0.5, "", ha="center", va="center", transform=ax.transAxes, **dyn)
+        ax.set_xlabel("Re $\\lambda$")
+        ax.set_ylabel("Im $\\lambda$")
+        ax.set_title("poles in the s plane")
+        ax.legend(loc="upper left", fontsize=8)
+        styles = {"0th order": ("C5", ":", False), "model": ("C0", "-", animated), "mismatch": ("0.55", "--", animated)}
+        self.lines = {}
+        for slot, (color, ls, anim) in styles.items():
+            self.lines[slot] = (self.ax_amp.semilogx([], [], ls, color=color, animated=anim)[0],
+                                self.ax_phase.semilogx([], [], ls, color=color, animated=anim)[0])
+        self.ref_points = (self.ax_amp.semilogx([], [], "o", mfc="none", color="k", ms=4)[0],
+                           self.ax_phase.semilogx([], [], "o", mfc="none", color="k", ms=4)[0])
+        self.ax_phase.set_ylabel("phase [deg]")
+        self.ax_phase.set_xlabel("reduced frequency $k = \\omega b / V$")
+        self.ax_amp.tick_params(labelbottom=False)
+        self.dynamic = [self.poles, self.rings, self.empty, *self.lines["model"], *self.lines["mismatch"]]
+
+    def update(self, state: ExplorerState) -> bool:
+        """Move the artists to `state`; True if the axes changed too (a full redraw is due)."""
+        full = (state.source, state.element) != self.frame_key
+        if full:
+            self._set_frame(state)
+        lam = state.poles
+        self.poles.set_data(lam.real, lam.imag)
+        bad = lam[lam.real >= 0]
+        self.rings.set_data(bad.real, bad.imag)
+        self.empty.set_text("" if lam.size else
+                            "no augmented states" if state.model is not None else "not available")
+        db = self.frame.db
+        slots = {"model": None, "mismatch": None}
+        for label, values in state.curves:
+            if label != "0th order":
+                slots["mismatch" if label == state.mismatch else "model"] = values
+        for slot, values in slots.items():
+            for line, f in zip(self.lines[slot], (lambda v: _amplitude(v, db), _phase)):
+                line.set_visible(values is not None)
+                if values is not None:
+                    line.set_data(state.k, f(values))
+        return full
+
+    def _set_frame(self, state: ExplorerState) -> None:
+        """The parts that stay while p and the static condition change: limits, titles, legend."""
+        self.frame_key = (state.source, state.element)
+        self.frame = frame = explorer_frame(state.source, state.element)
+        self.ax_poles.set_xlim(*frame.re)
+        self.ax_poles.set_ylim(*frame.im)
+        zeroth = dict(state.curves)["0th order"]
+        for line, values in zip(self.lines["0th order"], (_amplitude(zeroth, frame.db), _phase(zeroth))):
+            line.set_data(state.k, values)
+        label, k_ref, values = state.reference
+        self.ref_points[0].set_data(k_ref, _amplitude(values, frame.db))
+        self.ref_points[1].set_data(k_ref, _phase(values))
+        self.ax_amp.set_xlim(state.k[0], state.k[-1])
+        self.ax_amp.set_ylim(*frame.amplitude)
+        self.ax_phase.set_ylim(*frame.phase)
+        self.ax_amp.set_ylabel("amplitude ratio [dB]" if frame.db else "amplitude ratio")
+        i, j = state.element
+        names = state.mode_names
+        self.ax_amp.set_title(f"$A_{{{i + 1}{j + 1}}}$: {names[i]} due to {names[j]}")
+        labels = [(self.lines["0th order"][0], "0th order"), (self.lines["model"][0], "finite-state model")]
+        if state.mismatch:
+            labels.append((self.lines["mismatch"][0], "same model, from the reference's data"))
+        labels.append((self.ref_points[0], label))
+        self.ax_amp.legend(*zip(*labels), loc="best", fontsize=8)
+
+    def draw_dynamic(self, fig) -> None:
+        """Draw this figure's animated artists (after a full draw, or over the restored background)."""
+        for artist in self.dynamic:
+            if artist.figure is fig and artist.get_visible():
+                fig.draw_artist(artist)
+
+
+class _Blitter:
+    """Redraw a live figure's animated artists over its saved background; a full draw saves a new one."""
+
+    def __init__(self, fig, panels: ExplorerFigure):
+        self.fig, self.panels, self.background = fig, panels, None
+        fig.canvas.mpl_connect("draw_event", self._on_draw)
+
+    def _on_draw(self, event):
+        self.background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
+        self.panels.draw_dynamic(self.fig)
+
+    def refresh(self, full: bool) -> None:
+        canvas = self.fig.canvas
+        if full or self.background is None:
+            canvas.draw_idle()
+            return
+        canvas.restore_region(self.background)
+        self.panels.draw_dynamic(self.fig)
+        canvas.blit(self.fig.bbox)
 
 
 def draw_state(state: ExplorerState, fig=None):
     """Pole map (left) and Bode plot of the chosen element (right), on one figure."""
     import matplotlib.pyplot as plt
 
-    from . import plotting
-
     if fig is None:
         fig = plt.figure(figsize=(11, 4.6))
     fig.clear()
     grid = fig.add_gridspec(2, 2, width_ratios=(1, 1.35))
-    ax_poles = fig.add_subplot(grid[:, 0])
     ax_amp = fig.add_subplot(grid[0, 1])
-    ax_phase = fig.add_subplot(grid[1, 1], sharex=ax_amp)
-    if state.model is not None and state.model.order:
-        plotting.pole_map([state.model], [state.model.name], ax=ax_poles)
-    else:
-        ax_poles.text(0.5, 0.5, "no augmented states" if state.model is not None else "not available",
-                      ha="center", va="center", transform=ax_poles.transAxes)
-        ax_poles.set_xlabel("Re $\\lambda$")
-        ax_poles.set_ylabel("Im $\\lambda$")
-    ax_poles.set_title("poles in the s plane")
-    i, j = state.element
-    names = state.mode_names
-    plotting.bode(state.k, state.curves, axes=(ax_amp, ax_phase), db=(i, j) == (0, 0), reference=state.reference,
-                  title=f"$A_{{{i + 1}{j + 1}}}$: {names[i]} due to {names[j]}")
+    panels = ExplorerFigure(fig.add_subplot(grid[:, 0]), (ax_amp, fig.add_subplot(grid[1, 1], sharex=ax_amp)))
+    panels.update(state)
     fig.tight_layout()
     return fig
 
 
-def slider(description: str, min: int, max: int, value: int):
-    """An IntSlider that updates on release (continuous_update=False), the workbook's slider factory."""
+def slider(description: str, min: int, max: int, value: int, continuous_update: bool = False):
+    """An IntSlider, by default updating on release; the live explorer follows a drag instead."""
     import ipywidgets as w
 
-    return w.IntSlider(value=value, min=min, max=max, step=1, description=description, continuous_update=False)
+    return w.IntSlider(value=value, min=min, max=max, step=1, description=description,
+                       continuous_update=continuous_update, style={"description_width": "initial"},
+                       layout=w.Layout(width="260px", max_width="100%"))
 
 
-def explorer(source: str = "printed Table 1", p: int = 1, static: bool = False, element=(0, 0)):
-    """The explorer widget: controls on top, the figure and the pole table below, updated in place."""
+#: The text shown where the explorer will be, by a viewer that cannot run it (before Run All).
+PLACEHOLDER = "The explorer: its controls and live plots appear here when the notebook's cells are run."
+
+#: Figure size of each live panel, in pixels (dpi 100); two side by side fit 1366 px, stacked fit 800.
+PANEL_PX = (420, 390)
+
+
+def _live_figure(width_px: int, height_px: int):
+    """A matplotlib Figure on its own ipympl canvas widget (pyplot and the inline backend untouched)."""
+    from ipympl.backend_nbagg import Canvas, FigureManager
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(width_px / 100, height_px / 100), dpi=100)
+    canvas = Canvas(fig)
+    FigureManager(canvas, 0)
+    canvas.header_visible = False
+    canvas.footer_visible = False
+    canvas.resizable = False
+    canvas.toolbar_visible = False
+    canvas.layout.flex = "0 0 auto"
+    return fig
+
+
+def _element_options(data: AeroData) -> list:
+    names = data.mode_names
+    return [(f"A_{a + 1}{b + 1}: {names[a]} due to {names[b]}", (a, b)) for a in range(data.m) for b in range(data.m)]
+
+
+def _p_max(data: AeroData) -> int:
+    """One beyond what the data support, so that the explorer can say why that order is not available."""
+    return max(max_order(data.n_markov, False), max_order(data.n_markov, True)) + 1
+
+
+def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, element=(0, 0)):
+    """The explorer widget: controls on top, the live figures and the pole table below, updated in place."""
     import ipywidgets as w
-    import matplotlib.pyplot as plt
-    from IPython.display import display
 
-    names = paper.table1().mode_names
-    pairs = [(f"A_{a + 1}{b + 1}: {names[a]} due to {names[b]}", (a, b)) for a in range(3) for b in range(3)]
-    c_p = slider("order p", 0, 3, p)
-    c_static = w.Checkbox(value=static, description="static condition (Eq. 28)", indent=False)
-    c_source = w.Dropdown(options=list(SOURCES), value=source, description="data")
-    c_element = w.Dropdown(options=pairs, value=tuple(element), description="element")
-    out = w.Output()
+    from . import plotting
+
+    data = source_data(source)
+    c_p = slider("order p", 0, _p_max(data), p, continuous_update=True)
+    c_static = w.Checkbox(value=static, description="static condition (Eq. 28)", indent=False,
+                          layout=w.Layout(width="auto"))
+    wide = w.Layout(width="330px", max_width="100%")
+    c_source = w.Dropdown(options=list(SOURCES), value=source, description="data", layout=wide,
+                          style={"description_width": "initial"})
+    c_element = w.Dropdown(options=_element_options(data), value=tuple(element), description="element",
+                           layout=wide, style={"description_width": "initial"})
+    summary = w.HTML()
+    summary.add_class("aw-summary")
     table = w.HTML()
     table.add_class("aw-pole-table")
+    plotting.use_style()
+    fig_poles, fig_bode = _live_figure(*PANEL_PX), _live_figure(PANEL_PX[0] + 60, PANEL_PX[1])
+    ax_amp = fig_bode.add_subplot(2, 1, 1)
+    panels = ExplorerFigure(fig_poles.add_subplot(1, 1, 1), (ax_amp, fig_bode.add_subplot(2, 1, 2, sharex=ax_amp)),
+                            animated=True)
+    blitters = [_Blitter(fig_poles, panels), _Blitter(fig_bode, panels)]
+    fig_poles.subplots_adjust(left=0.17, right=0.96, top=0.92, bottom=0.13)
+    fig_bode.subplots_adjust(left=0.17, right=0.97, top=0.92, bottom=0.13, hspace=0.12)
+
+    busy = []
 
     def update(*_):
+        if busy:
+            return
         state = explorer_state(c_source.value, c_p.value, c_static.value, c_element.value)
-        table.value = state.pole_table_html()
-        with out:
-            out.clear_output(wait=True)
-            fig = draw_state(state)
-            display(fig)
-            plt.close(fig)
+        summary.value = f"<p>{state.summary}</p>"
+        table.value = state.poles_html() if state.model is not None else ""
+        full = panels.update(state)
+        for blitter in blitters:
+            blitter.refresh(full)
 
+    def new_source(change):
+        # Any number of modes and Markov parameters: the element list and the slider follow the data.
+        d = source_data(change["new"])
+        busy.append(True)
+        try:
+            c_p.max = _p_max(d)
+            options = _element_options(d)
+            keep = c_element.value if c_element.value in [v for _, v in options] else (0, 0)
+            c_element.options = options
+            c_element.value = keep
+        finally:
+            busy.clear()
+
+    c_source.observe(new_source, names="value")
     for control in (c_p, c_static, c_source, c_element):
         control.observe(update, names="value")
     update()
-    controls = w.HBox([w.VBox([c_p, c_static]), w.VBox([c_source, c_element])])
-    box = w.VBox([controls, out, table])
+    row = w.Layout(display="flex", flex_flow="row wrap", align_items="center", grid_gap="4px 16px")
+    controls = w.HBox([c_p, c_static, c_source, c_element], layout=row)
+    figures = w.HBox([fig_poles.canvas, fig_bode.canvas], layout=w.Layout(flex_flow="row wrap"))
+    box = _Explorer([controls, summary, figures, table])
     box.controls = {"p": c_p, "static": c_static, "source": c_source, "element": c_element}
-    box.output, box.table = out, table
+    box.figures, box.table, box.summary, box.panels = (fig_poles, fig_bode), table, summary, panels
     return box
+
+
+@lru_cache(maxsize=1)
+def _explorer_class():
+    import ipywidgets as w
+
+    class Explorer(w.VBox):
+        """The explorer's box; a viewer without the widget state shows PLACEHOLDER, not a widget repr."""
+
+        def __repr__(self):
+            return PLACEHOLDER
+
+    return Explorer
+
+
+def _Explorer(children):
+    return _explorer_class()(children)

@@ -1,4 +1,4 @@
-"""The explorer in a real browser: JupyterLab and Voila on localhost, driven in headless Chromium.
+"""The explorer in a real browser: JupyterLab and the Voila app on localhost, driven in headless Chromium.
 
 Skips, saying why, where Chromium (Debian's `chromium`) or Python playwright is missing; .ci/run
 installs both.  The notebooks are served from a temporary copy, so the committed ones are never
@@ -7,22 +7,14 @@ touched.  AEROWORKBOOK_UPDATE_SCREENSHOT=1 also writes the README's screenshot.
 
 import os
 import re
-import secrets
 import shutil
-import socket
-import subprocess
-import sys
 import time
-import urllib.request
-from pathlib import Path
 
 import pytest
+from browser_support import CANVAS_SIGNATURE, CHROMIUM, ROOT, environment, jupyterlab, launch, voila
 
-ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOK = "08-explorer.ipynb"
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync"]
+APP = "app/explorer.ipynb"
 
 if CHROMIUM is None:
     pytest.skip("Chromium is not installed (Debian: apt-get install chromium); .ci/run installs it",
@@ -31,142 +23,237 @@ sync_api = pytest.importorskip("playwright.sync_api",
                                reason="Python playwright is not installed (pip install playwright)")
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def wait_for(url: str, proc, timeout: float = 90.0):
-    deadline = time.time() + timeout
-    while time.time() < deadline:
-        if proc.poll() is not None:
-            raise RuntimeError(f"the server exited with {proc.returncode}")
-        try:
-            with urllib.request.urlopen(url, timeout=5) as r:
-                if r.status == 200:
-                    return
-        except OSError:
-            time.sleep(0.5)
-    raise TimeoutError(f"{url} did not answer in {timeout} s")
-
-
 @pytest.fixture(scope="module")
 def served(tmp_path_factory):
-    """A copy of the notebooks and a Jupyter config without the announcements pop-up."""
+    """A copy of the notebooks, the app and its Voila settings, and the servers' environment."""
     root = tmp_path_factory.mktemp("served")
     shutil.copytree(ROOT / "notebooks", root / "notebooks")
-    config = root / "jupyter-config"
-    (config / "labconfig").mkdir(parents=True)
-    (config / "labconfig" / "page_config.json").write_text(
-        '{"disabledExtensions": {"@jupyterlab/apputils-extension:announcements": true}}')
-    env = {key: val for key, val in os.environ.items() if key != "MPLBACKEND"}  # Agg would hide the plots
-    env["JUPYTER_CONFIG_DIR"] = str(config)
-    env["AEROWORKBOOK_CACHE"] = os.environ.get("AEROWORKBOOK_CACHE", str(root / "cache"))
-    return root, env
-
-
-def start(cmd, env, cwd):
-    return subprocess.Popen(cmd, env=env, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-
-
-def stop(proc):
-    proc.terminate()
-    try:
-        proc.wait(timeout=20)
-    except subprocess.TimeoutExpired:
-        proc.kill()
+    shutil.copytree(ROOT / "app", root / "app")
+    shutil.copy(ROOT / "voila.json", root / "voila.json")
+    return root, environment(root)
 
 
 @pytest.fixture(scope="module")
 def browser():
     with sync_api.sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=FLAGS)
+        b = launch(p)
         yield b
         b.close()
 
 
-def pole_table(page) -> str:
-    return page.locator(".aw-pole-table").inner_text()
+@pytest.fixture(scope="module")
+def app(served):
+    root, env = served
+    server = voila(root / APP, env, root)
+    yield server
+    server.stop()
 
 
-def figure_src(page) -> str:
-    return page.locator(".widget-output img").first.get_attribute("src") or ""
+@pytest.fixture(scope="module")
+def lab(served):
+    root, env = served
+    server = jupyterlab(root / "notebooks", env, root)
+    yield server
+    server.stop()
 
 
-def exercise_explorer(page, timeout_ms=120_000):
-    """The explorer rendered as widgets; move the p slider, toggle the static condition, see it change."""
+def summary(page) -> str:
+    return page.locator(".aw-summary").inner_text()
+
+
+def signature(page) -> str:
+    return page.evaluate(CANVAS_SIGNATURE)
+
+
+def wait_for_new_figure(page, old: str, timeout_ms=60_000):
+    """Wait until every live figure (the pole map and the Bode plot) differs from `old`."""
+    page.wait_for_function(f"() => {{ const now = ({CANVAS_SIGNATURE})().split(' '), old = {old!r}.split(' ');"
+                           " return now.length === old.length && now.every((s, n) => s !== old[n]); }",
+                           timeout=timeout_ms)
+
+
+def wait_for_summary(page, words: str, present: bool = True, timeout_ms=60_000):
+    page.wait_for_function(f"() => document.querySelector('.aw-summary').innerText.includes({words!r})"
+                           f" === {'true' if present else 'false'}", timeout=timeout_ms)
+
+
+def wait_for_explorer(page, timeout_ms=180_000):
     page.wait_for_selector(".widget-slider", timeout=timeout_ms)
     text = page.locator("body").inner_text()
-    assert "IntSlider(" not in text, "the slider is shown as its text fallback, not as a widget"
-    page.wait_for_selector(".aw-pole-table table, .aw-pole-table p", timeout=timeout_ms)
-    page.wait_for_selector(".widget-output img", timeout=timeout_ms)
-    table0, image0 = pole_table(page), figure_src(page)
-    assert "3rd order" in table0
+    assert "IntSlider(" not in text and "VBox(" not in text, "a widget is shown as its text fallback"
+    page.wait_for_selector(".aw-summary p", timeout=timeout_ms)
+    page.wait_for_selector(".jupyter-matplotlib-canvas-div canvas", timeout=timeout_ms)
+    # Both live figures drawn (an undrawn canvas has the same signature as a blank one).
+    page.wait_for_function(f"() => new Set(({CANVAS_SIGNATURE})().split(' ')).size === 2", timeout=timeout_ms)
 
+
+def exercise_explorer(page):
+    """Move the p slider with the keyboard, toggle the static condition: the text and both figures change."""
+    text0, image0 = summary(page), signature(page)
+    assert "3rd-order model" in text0
     handle = page.locator(".widget-slider .noUi-handle").first
     handle.focus()
     page.keyboard.press("ArrowRight")                                  # p = 1 -> 2
-    page.wait_for_function("() => document.querySelector('.aw-pole-table').innerText.includes('6th order')",
-                           timeout=timeout_ms)
-    page.wait_for_function(f"() => (document.querySelector('.widget-output img') || {{}}).src !== {image0!r}",
-                           timeout=timeout_ms)
-    table1 = pole_table(page)
-    assert table1 != table0
-
-    image1 = figure_src(page)
+    wait_for_summary(page, "6th-order")
+    wait_for_new_figure(page, image0)
+    image1 = signature(page)
     page.locator(".widget-checkbox input").first.click()                # the static condition on
-    page.wait_for_function("() => document.querySelector('.aw-pole-table').innerText.includes('static condition')",
-                           timeout=timeout_ms)
-    page.wait_for_function(f"() => (document.querySelector('.widget-output img') || {{}}).src !== {image1!r}",
-                           timeout=timeout_ms)
-    table2 = pole_table(page)
-    assert table2 != table1 and "stable" in table2
-    assert page.locator(".widget-output img").count() == 1, "figures pile up instead of being replaced"
-    return table2
+    wait_for_summary(page, "with the static condition")
+    wait_for_new_figure(page, image1)
+    assert "stable" in summary(page)
+    assert page.locator(".jupyter-matplotlib").count() == 2, "figures pile up instead of being updated in place"
+    image2 = signature(page)
+    page.locator(".widget-checkbox input").first.click()                # and off again
+    wait_for_summary(page, "with the static condition", present=False)
+    wait_for_new_figure(page, image2)
 
 
-def test_explorer_in_jupyterlab(served, browser, tmp_path):
-    root, env = served
-    port, token = free_port(), secrets.token_hex(16)
-    proc = start([sys.executable, "-m", "jupyter", "lab", "--no-browser", "--ServerApp.ip=127.0.0.1",
-                  f"--ServerApp.port={port}", f"--IdentityProvider.token={token}",
-                  f"--ServerApp.root_dir={root / 'notebooks'}", "--allow-root"], env, root)
+ORDERS = {0: "0th-order", 1: "3rd-order", 2: "6th-order", 3: "9th-order", 4: "Not available"}
+
+
+def drag_changes_figure(page):
+    """Hold the p slider's handle and drag it: the figures follow before the mouse is released."""
+    track = page.locator(".widget-slider .noUi-target").first.bounding_box()
+    handle = page.locator(".widget-slider .noUi-handle").first
+    box = handle.bounding_box()
+    readout = page.locator(".widget-slider .widget-readout").first
+    p0 = int(readout.inner_text())
+    p_max = int(page.evaluate("() => document.querySelector('.widget-slider .noUi-handle')"
+                              ".getAttribute('aria-valuemax')").split(".")[0])
+    step = track["width"] / p_max
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    seen = []
     try:
-        wait_for(f"http://127.0.0.1:{port}/api/status?token={token}", proc)
-        page = browser.new_page(viewport={"width": 1400, "height": 1000})
-        page.goto(f"http://127.0.0.1:{port}/lab/tree/{NOTEBOOK}?token={token}&reset")
-        page.wait_for_selector(".jp-Notebook", timeout=120_000)
-        # A cold start may ask for a kernel: take the default.
-        try:
-            page.locator(".jp-Dialog .jp-mod-accept").click(timeout=5_000)
-        except sync_api.TimeoutError:
-            pass
-        page.wait_for_function(
-            "() => !!document.querySelector('.jp-Notebook-ExecutionIndicator, .jp-Toolbar-kernelStatus')",
-            timeout=60_000)
-        page.get_by_role("menuitem", name=re.compile(r"^Run$")).click()
-        page.get_by_role("menuitem", name=re.compile(r"^Run All Cells")).click()
+        for n in (1, 2):
+            if p0 + n > p_max:
+                break
+            before = signature(page)
+            page.mouse.move(x + n * step, y, steps=4)
+            page.wait_for_function(f"() => document.querySelector('.widget-slider .widget-readout')"
+                                   f".innerText.trim() === '{p0 + n}'", timeout=30_000)
+            wait_for_summary(page, ORDERS[p0 + n])                      # the mouse is still held down
+            wait_for_new_figure(page, before)
+            seen.append(summary(page))
+    finally:
+        page.mouse.up()
+    assert len(seen) == 2 and seen[0] != seen[1], seen
+
+
+def controls_inside(page, width: int):
+    """Every control of the explorer lies fully inside the viewport's width and is not clipped."""
+    for selector in (".widget-slider", ".widget-checkbox", ".widget-dropdown"):
+        boxes = page.locator(selector)
+        assert boxes.count() >= 1
+        for n in range(boxes.count()):
+            b = boxes.nth(n).bounding_box()
+            assert b is not None and b["x"] >= 0 and b["x"] + b["width"] <= width + 0.5, (selector, b)
+            clipped = boxes.nth(n).evaluate(
+                "el => { const r = el.getBoundingClientRect(); let p = el.parentElement;"
+                " while (p) { const s = getComputedStyle(p); if (s.overflowX !== 'visible') {"
+                " const q = p.getBoundingClientRect(); if (r.left < q.left - 0.5 || r.right > q.right + 0.5)"
+                " return true; } p = p.parentElement; } return false; }")
+            assert not clipped, f"{selector} #{n} is cut off by its container"
+
+
+def figures_fit(page):
+    """The figure is at least 600 px wide, or its two panels are stacked."""
+    a, b = (page.locator(".jupyter-matplotlib-canvas-div").nth(n).bounding_box() for n in (0, 1))
+    stacked = b["y"] >= a["y"] + a["height"] - 1
+    assert stacked or b["x"] + b["width"] - a["x"] >= 600, (a, b)
+    return stacked
+
+
+def open_in_lab(browser, lab, width, height, file_browser=False):
+    page = browser.new_page(viewport={"width": width, "height": height})
+    page.goto(lab.url(f"/lab/tree/{NOTEBOOK}") + "&reset")
+    page.wait_for_selector(".jp-Notebook", timeout=120_000)
+    try:                                        # a cold start may ask for a kernel: take the default
+        page.locator(".jp-Dialog .jp-mod-accept").click(timeout=5_000)
+    except sync_api.TimeoutError:
+        pass
+    page.wait_for_function(
+        "() => !!document.querySelector('.jp-Notebook-ExecutionIndicator, .jp-Toolbar-kernelStatus')",
+        timeout=60_000)
+    if file_browser and not page.locator("#filebrowser").is_visible():
+        page.get_by_role("menuitem", name=re.compile(r"^View$")).click()
+        page.get_by_role("menuitem", name=re.compile(r"^File Browser")).click()
+        page.wait_for_selector("#filebrowser", state="visible", timeout=10_000)
+    page.get_by_role("menuitem", name=re.compile(r"^Run$")).click()
+    page.get_by_role("menuitem", name=re.compile(r"^Run All Cells")).click()
+    wait_for_explorer(page)
+    return page
+
+
+def test_explorer_in_jupyterlab(lab, browser, tmp_path):
+    page = open_in_lab(browser, lab, 1400, 1000)
+    try:
         exercise_explorer(page)
+        drag_changes_figure(page)
         shot = tmp_path / "explorer.png"
         page.locator(".widget-vbox").first.screenshot(path=str(shot))
         assert shot.stat().st_size > 10_000
         if os.environ.get("AEROWORKBOOK_UPDATE_SCREENSHOT") == "1":
             shutil.copy(shot, ROOT / "notebooks" / "figures" / "explorer.png")
     finally:
-        stop(proc)
+        page.close()
 
 
-def test_explorer_in_voila(served, browser):
-    root, env = served
-    port, token = free_port(), secrets.token_hex(16)
-    voila = Path(sys.executable).with_name("voila")
-    proc = start([str(voila), "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1", f"--token={token}",
-                  str(root / "notebooks" / NOTEBOOK)], env, root / "notebooks")
+def test_jupyterlab_at_800px_with_the_file_browser(lab, browser):
+    page = open_in_lab(browser, lab, 800, 900, file_browser=True)
     try:
-        wait_for(f"http://127.0.0.1:{port}/?token={token}", proc, timeout=120)
-        page = browser.new_page(viewport={"width": 1400, "height": 1000})
-        page.goto(f"http://127.0.0.1:{port}/?token={token}")
-        exercise_explorer(page, timeout_ms=180_000)
+        assert page.locator("#filebrowser").is_visible()
+        page.locator(".widget-slider").first.scroll_into_view_if_needed()
+        controls_inside(page, 800)
+        figures_fit(page)
     finally:
-        stop(proc)
+        page.close()
+
+
+def test_voila_app_page(app, browser):
+    page = browser.new_page(viewport={"width": 1366, "height": 768})
+    try:
+        page.goto(app.url("/"))
+        wait_for_explorer(page)
+        text = page.locator("body").inner_text()
+        for words in ("Run all", "Run All", "Exercise", "Not yet", "my_", "Answers"):
+            assert words not in text, f"the app page shows {words!r}"
+        # The controls and the figure on the first screen.
+        for selector in (".widget-slider", ".widget-dropdown", ".jupyter-matplotlib-canvas-div"):
+            for n in range(page.locator(selector).count()):
+                b = page.locator(selector).nth(n).bounding_box()
+                assert b["y"] + b["height"] <= 768 and b["x"] + b["width"] <= 1366, (selector, b)
+        exercise_explorer(page)
+        drag_changes_figure(page)
+    finally:
+        page.close()
+
+
+def test_voila_app_at_800px(app, browser):
+    page = browser.new_page(viewport={"width": 800, "height": 900})
+    try:
+        page.goto(app.url("/"))
+        wait_for_explorer(page)
+        controls_inside(page, 800)
+        figures_fit(page)
+    finally:
+        page.close()
+
+
+def test_closed_app_pages_leave_at_most_one_kernel(served, browser):
+    """Load and close the app page 5 times: the closed pages' kernels end (culled within a minute)."""
+    root, env = served
+    server = voila(root / APP, env, root)
+    try:
+        for _ in range(5):
+            page = browser.new_page(viewport={"width": 1366, "height": 768})
+            page.goto(server.url("/"))
+            wait_for_explorer(page)
+            page.close()
+        deadline = time.time() + 90
+        while server.kernels() > 1 and time.time() < deadline:
+            time.sleep(2)
+        assert server.kernels() <= 1, f"{server.kernels()} kernels still run after the pages were closed"
+    finally:
+        server.stop()
