@@ -9,6 +9,7 @@
 from . import (
     aeroelastic,
     approximations,
+    example,
     exercises,
     flutter,
     modes,
@@ -32,6 +33,7 @@ __all__ = [
     "AeroData",
     "aeroelastic",
     "approximations",
+    "example",
     "FiniteStateModel",
     "IllConditionedWarning",
     "build_model",

@@ -47,19 +47,26 @@ def main(argv=None) -> int:
         print(message, file=sys.stderr, flush=True)
 
     try:
-        reproduce._check_out_dir(args.out)
-        progress(f"wrote {reproduce.write_table2(args.out)} (from the printed Table 1)")
-        grid = reproduce.EXAMPLE_GRID
-        progress(f"lattice: time response, Markov parameters and steady solution on {grid[0]} x {grid[1]} elements")
-        lattice_data = reproduce.example_data()
-        progress(f"wrote {reproduce.write_table1(args.out, lattice_data)}")
-        progress(f"wrote {reproduce.write_table2(args.out, lattice_data=lattice_data)} (printed Table 1 and lattice)")
-        reproduce.write_figures(args.out, lattice_data, args.format, progress=progress)
-    except ValueError as exc:
-        print(f"error: {exc}", file=sys.stderr)
+        reproduce.reproduce(args.out, args.format, progress=progress)
+    except KeyboardInterrupt:
+        print("error: interrupted; no partial file was left in the output directory", file=sys.stderr)
+        return 130
+    except (ValueError, TypeError) as exc:
+        print(f"error: {_one_line(exc)}", file=sys.stderr)
+        return 1
+    except OSError as exc:
+        where = f" {exc.filename}" if exc.filename else ""
+        print(f"error: cannot write{where}: {exc.strerror or _one_line(exc)}", file=sys.stderr)
+        return 1
+    except Exception as exc:  # anything else: one line, not a traceback
+        print(f"error: {type(exc).__name__}: {_one_line(exc)}", file=sys.stderr)
         return 1
     print(f"wrote the tables and figures into {args.out}")
     return 0
+
+
+def _one_line(exc) -> str:
+    return " ".join(str(exc).split())
 
 
 if __name__ == "__main__":

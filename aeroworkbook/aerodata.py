@@ -11,6 +11,7 @@ Phi^(n)(0+) of the memory kernel (Eq. 17) and, optionally, -int_0^inf Phi dt (Eq
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -46,6 +47,11 @@ class AeroData:
     mode_names : tuple of str
     source : str
         Where the numbers came from.
+    meta : dict
+        Provenance only (which producer, which table or lattice, which options), as strings,
+        numbers or tuples of them: never data that a consumer should compute with.  What a
+        producer computed besides the AeroData comes back in its own typed result (e.g.
+        `vlm.LatticeResult`).
     precision : float
         Relative precision of the numbers (5e-5 for a table printed to 5 significant
         digits; machine precision for exact data). Used to judge whether the Hankel
@@ -94,6 +100,7 @@ class AeroData:
             object.__setattr__(self, key, val)
         object.__setattr__(self, "mode_names", names)
         object.__setattr__(self, "precision", prec)
+        object.__setattr__(self, "meta", _provenance(self.meta))
 
     @property
     def m(self) -> int:
@@ -104,11 +111,6 @@ class AeroData:
     def n_markov(self) -> int:
         """How many Markov parameters Phi^(n)(0+) the data hold."""
         return self.markov.shape[0]
-
-    @property
-    def has_static(self) -> bool:
-        """True if -int Phi dt is given, so the static condition (28) can be imposed."""
-        return self.minus_int_phi is not None
 
     def steady(self) -> np.ndarray | None:
         """Steady force matrix A0 + int Phi dt of Eq. (26), or None without -int Phi."""
@@ -128,11 +130,6 @@ class AeroData:
                 f"n_terms must be between 0 and {self.n_markov} (the Markov parameters held); got {n_terms}")
         return asymptotic_series(self.A2, self.A1, self.A0, self.markov[:n_terms], k)
 
-    def with_markov(self, markov) -> AeroData:
-        """The same data with other Markov parameters (used by the rounding analysis)."""
-        return AeroData(self.A2, self.A1, self.A0, markov, self.minus_int_phi, self.mode_names,
-                        self.source, self.precision, dict(self.meta))
-
     def replace(self, **changes) -> AeroData:
         """A copy with some fields changed."""
         fields = dict(A2=self.A2, A1=self.A1, A0=self.A0, markov=self.markov,
@@ -143,6 +140,25 @@ class AeroData:
             raise ValueError(f"unknown AeroData fields {sorted(unknown)}; known: {sorted(fields)}")
         fields.update(changes)
         return AeroData(**fields)
+
+
+def _provenance(meta) -> dict:
+    """meta as a plain dict of provenance: str keys, values str, int, float, bool, None or tuples of them."""
+    if not isinstance(meta, Mapping):
+        raise TypeError(f"meta must be a dict of provenance (str -> str or number); got {type(meta).__name__}")
+
+    def plain(value):
+        if value is None or isinstance(value, (str, bool, int, float)):
+            return True
+        return isinstance(value, tuple) and all(plain(v) for v in value)
+
+    for key, value in meta.items():
+        if not isinstance(key, str):
+            raise TypeError(f"meta keys must be str; got {key!r}")
+        if not plain(value):
+            raise TypeError(f"meta holds provenance only (str, numbers, tuples of them); meta[{key!r}] is a "
+                            f"{type(value).__name__}: return computed results in a typed result instead")
+    return dict(meta)
 
 
 def _reduced_frequencies(k) -> np.ndarray:

@@ -4,7 +4,7 @@
   fitted by least squares to a tabulated A(k) with lags beta_l chosen beforehand (m states per lag).
 * Karpel's minimum-state method: A(k) ~ A0 + jk A1 + (jk)^2 A2 + D (jk I - R)^-1 E jk, R = diag(-beta),
   N lags in all, D and E found by alternating least squares.
-* ERA (Juang and Pappa's eigensystem realization) on the lattice's discrete time response: the memory
+* ERA (Juang and Pappa's eigensystem realization) on a sampled time response Phi°(t): the memory
   kernel sampled at the time step, realized from its block Hankel matrix by SVD at a chosen order.
 
 Each returns an object with `frequency_response(k)`, `poles()`, `is_stable()` and `order` (ERA a
@@ -148,8 +148,10 @@ def minimum_state(k, A, lags, iterations: int = 60, weights=None, seed: int = 0)
                                   "weights": "uniform" if weights is None else "given", "seed": seed})
 
 
-def era(data, order: int, rows: int | None = None):
-    """ERA on the lattice's time response: `data` from `vlm.aero_data` (its meta holds Phi°(t)).
+def era(t, phi, order: int, data, rows: int | None = None):
+    """ERA on a sampled time response: t (L,) uniform, phi (L, m, m) = Phi°(t), the response to
+    q = t^2/2 (`vlm.time_response`, or the `t` and `phi` of `vlm.lattice_result`); `data` (an
+    AeroData) gives the nonmemory part A2, A1, A0 and the mode names.
 
     The memory kernel Phi = Phi°''' is sampled at the time step by third differences of Phi°; its
     samples h_n = Phi(n dt) dt are the Markov parameters of a discrete-time system, realized from
@@ -157,13 +159,15 @@ def era(data, order: int, rows: int | None = None):
     Returns a FiniteStateModel (method 'era') with the data's nonmemory part; the choices made are
     stated in its `source`.
     """
-    if "phi" not in data.meta:
-        raise ValueError("ERA needs the sampled time response: pass AeroData from aeroworkbook.vlm.aero_data")
-    t, phi = data.meta["t"], data.meta["phi"]
+    t = np.asarray(t, dtype=float)
+    phi = np.asarray(phi, dtype=float)
+    m = data.m
+    if t.ndim != 1 or t.size < 5 or phi.shape != (t.size, m, m):
+        raise ValueError(f"ERA needs t (L,) with L >= 5 and phi (L, {m}, {m}) for the {m} modes of data; "
+                         f"got t {t.shape} and phi {phi.shape}")
     dt = float(t[1] - t[0])
     D3 = (phi[3:] - 3 * phi[2:-1] + 3 * phi[1:-2] - phi[:-3]) / dt**3     # Phi((l - 1) dt), l = 2 ..
     h = D3 * dt                                                         # Markov parameters, n = 1, 2, ...
-    m = phi.shape[1]
     rows = rows or (h.shape[0] - 1) // 2
     if rows * m < order or 2 * rows > h.shape[0]:
         raise ValueError(f"order {order} needs a Hankel matrix of at least {order} rows; the response gives "

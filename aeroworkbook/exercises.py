@@ -277,7 +277,7 @@ def check_lift_slope_2d(answer) -> Feedback:
 
 
 def check_best_low_k_model(answer, rows, element: str = "A_12") -> Feedback:
-    """The stable model with the smallest k <= 0.1 error for `element`, from `reproduce.error_table` rows."""
+    """The stable model with the smallest k <= 0.1 error for `element`, from `example.error_table` rows."""
     if (missing := _missing(answer)) is not None:
         return missing
     cands = [r for r in rows if r["element"] == element and r["stable"]]

@@ -71,7 +71,7 @@ def table1() -> AeroData:
         mode_names=tuple(raw["mode_names"]),
         source="Miyazawa & Washizu (1983), Table 1 (printed)",
         precision=0.5 * 10.0 ** (1 - digits),
-        meta={"significant_digits": digits},
+        meta={"producer": "aeroworkbook.paper.table1", "table": "Table 1", "significant_digits": int(digits)},
     )
 
 

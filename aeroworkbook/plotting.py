@@ -92,17 +92,17 @@ def bode(k, curves, axes=None, db: bool = False, reference=None, title: str | No
     return ax_a, ax_p
 
 
-def paper_figure(curves: dict, k, number: int | None = None, axes=None):
-    """Draw one of the paper's Bode plots from `reproduce.figure_curves`, with its caption."""
+def paper_figure(figure, axes=None):
+    """Draw one of the paper's Bode plots from an `example.FigureCurves`, with its caption."""
     import matplotlib.pyplot as plt
 
     if axes is None:
         fig, axes = plt.subplots(2, 1, sharex=True, figsize=(6.4, 5.6))
     else:
         fig = axes[0].figure
-    bode(k, curves["curves"], axes=axes, db=curves["db"], reference=curves["reference"])
-    title = curves["caption"]
-    if curves["excluded"]:
-        title += "\n(left out as unstable: " + ", ".join(curves["excluded"]) + ")"
+    bode(figure.k, figure.curves, axes=axes, db=figure.spec.db, reference=figure.reference)
+    title = figure.spec.caption
+    if figure.excluded:
+        title += "\n(left out as unstable: " + ", ".join(figure.excluded) + ")"
     axes[0].set_title(title, fontsize=8.5, loc="left", wrap=True)
     return fig

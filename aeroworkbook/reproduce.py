@@ -1,50 +1,37 @@
-"""The paper's tables (and, as they are added, its figures) recomputed, for the CLI and notebooks."""
+"""The command line's outputs: Tables 1 and 2 as CSV and Figs. 2-6, recomputed, written into a directory.
+
+    python -m aeroworkbook reproduce --out DIR [--format png|pdf|svg]
+
+Everything is computed before anything is written, and each file is written once, atomically
+(a temporary file beside it, then a rename), so an interrupted or failed run leaves either the
+complete file or none.  What the files hold (the wing, the data, the models, the figures) is set
+up in `aeroworkbook.example`.
+"""
 
 from __future__ import annotations
 
 import csv
+import os
+import tempfile
 import warnings
 from pathlib import Path
 
 import numpy as np
 
-from . import paper
-from .model import build_model
-from .realization import IllConditionedWarning
-from .rounding import match_poles
+from . import example
 
-__all__ = ["table2_rows", "write_table2", "TABLE2_COLUMNS", "table2_text", "band_errors", "BANDS", "format_complex",
-           "EXAMPLE_GRID", "FIGURES", "FIGURE_K", "REFERENCE_K", "example_wing", "example_data", "example_models",
-           "figure_curves", "error_table", "error_table_text", "table1_rows", "table1_text", "TABLE1_COLUMNS",
-           "write_table1", "write_figures", "FORMATS"]
+__all__ = ["FORMATS", "check_out_dir", "output_names", "atomic_write", "write_table1", "write_table2",
+           "write_figures", "reproduce"]
 
-TABLE2_COLUMNS = ("source", "model", "p", "static", "order", "pole", "re", "im", "stable",
-                  "printed_re", "printed_im", "relative_difference")
+FORMATS = ("png", "pdf", "svg")
 
 
-def table2_rows(data=None, source: str = "printed Table 1") -> list:
-    """One row per pole of the four models of Table 2, built from `data` (the printed Table 1
-    by default), beside the printed pole it matches.  `stable` is the whole model's stability."""
-    data = paper.table1() if data is None else data
-    rows = []
-    for key, printed in paper.table2().items():
-        with warnings.catch_warnings():
-            # Every Table 1 build is ill-conditioned; the notebook explains it, the CSV records it.
-            warnings.simplefilter("ignore", IllConditionedWarning)
-            model = build_model(data, printed.p, printed.static)
-        poles = model.poles()
-        matched = match_poles(poles, printed.poles())
-        for i, (lam, ref) in enumerate(zip(poles, matched)):
-            rows.append({
-                "source": source, "model": key, "p": printed.p, "static": printed.static, "order": model.order,
-                "pole": i + 1, "re": lam.real, "im": lam.imag, "stable": model.is_stable(),
-                "printed_re": ref.real, "printed_im": ref.imag,
-                "relative_difference": abs(lam - ref) / abs(ref),
-            })
-    return rows
-
-
-def _check_out_dir(out) -> Path:
+def check_out_dir(out) -> Path:
+    """The output directory as a Path, created if missing; ValueError if it cannot be, or is not writable."""
+    if not isinstance(out, (str, os.PathLike)):
+        raise TypeError(f"out must be a directory path; got {type(out).__name__}")
+    if not str(out).strip():
+        raise ValueError("the output directory must be named: got an empty path (pass --out DIR)")
     out = Path(out)
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -59,242 +46,140 @@ def _check_out_dir(out) -> Path:
     return out
 
 
-def _write_csv(path: Path, columns, rows) -> Path:
-    with path.open("w", newline="", encoding="utf-8") as fh:
-        writer = csv.DictWriter(fh, fieldnames=columns)
-        writer.writeheader()
-        for row in rows:
-            writer.writerow({key: (f"{val:.6g}" if isinstance(val, (float, np.floating)) else val)
-                             for key, val in row.items()})
+def output_names(fmt: str = "png") -> list:
+    """The files the command writes, in order."""
+    _check_format(fmt)
+    return ["table1.csv", "table2.csv"] + [f"fig{n}.{fmt}" for n in example.FIGURES]
+
+
+def _check_format(fmt):
+    if fmt not in FORMATS:
+        raise ValueError(f"unknown figure format {fmt!r}; use one of {FORMATS}")
+
+
+def _check_targets(out: Path, names) -> None:
+    """Refuse, before any work, a target that exists and is not a file (a directory named table1.csv)."""
+    for name in names:
+        path = out / name
+        if path.exists() and not path.is_file():
+            raise ValueError(f"cannot write {str(path)!r}: it exists and is not a regular file")
+
+
+def atomic_write(path, write) -> Path:
+    """Call write(tmp) on a temporary path beside `path`, then rename it to `path` (atomic on POSIX).
+
+    On any failure, Ctrl-C included, the temporary file is removed and `path` is left as it was.
+    """
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
+    os.close(fd)
+    try:
+        write(Path(tmp))
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
     return path
+
+
+def _write_csv(path: Path, columns, rows) -> Path:
+    def write(tmp):
+        with tmp.open("w", newline="", encoding="utf-8") as fh:
+            writer = csv.DictWriter(fh, fieldnames=columns)
+            writer.writeheader()
+            for row in rows:
+                writer.writerow({key: (f"{val:.6g}" if isinstance(val, (float, np.floating)) else val)
+                                 for key, val in row.items()})
+
+    return atomic_write(path, write)
+
+
+def write_table1(out, lattice_data) -> Path:
+    """Write table1.csv: Table 1 from our lattice beside the printed one, entry by entry."""
+    out = check_out_dir(out)
+    return _write_csv(out / "table1.csv", example.TABLE1_COLUMNS, example.table1_rows(lattice_data))
 
 
 def write_table2(out, data=None, lattice_data=None) -> Path:
     """Write table2.csv into the directory `out`: the models built from the printed Table 1 and,
     if given, from `lattice_data`, each pole beside the printed one; returns the path."""
-    out = _check_out_dir(out)
-    rows = table2_rows(data)
+    out = check_out_dir(out)
+    rows = example.table2_rows(data)
     if lattice_data is not None:
-        rows += table2_rows(lattice_data, source="our lattice")
-    return _write_csv(out / "table2.csv", TABLE2_COLUMNS, rows)
+        rows += example.table2_rows(lattice_data, source="our lattice")
+    return _write_csv(out / "table2.csv", example.TABLE2_COLUMNS, rows)
 
 
-def write_table1(out, lattice_data) -> Path:
-    """Write table1.csv: Table 1 from our lattice beside the printed one, entry by entry."""
-    out = _check_out_dir(out)
-    return _write_csv(out / "table1.csv", TABLE1_COLUMNS, table1_rows(lattice_data))
-
-
-FORMATS = ("png", "pdf", "svg")
-
-
-def write_figures(out, lattice_data, fmt: str = "png", progress=None) -> list:
-    """Write fig2 .. fig6 in `fmt` into `out`: the paper's Bode plots from our lattice."""
+def write_figures(out, result, fmt: str = "png", progress=None) -> list:
+    """Write fig2 .. fig6 in `fmt` into `out`: the paper's Bode plots from a `vlm.LatticeResult`."""
     import matplotlib
 
-    if fmt not in FORMATS:
-        raise ValueError(f"unknown figure format {fmt!r}; use one of {FORMATS}")
+    _check_format(fmt)
     matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
     from . import plotting
-    from .modes import paper_modes
-    from .vlm import harmonic
 
-    out = _check_out_dir(out)
+    out = check_out_dir(out)
     plotting.use_style()
-    lattice = lattice_data.meta["lattice"]
     if progress:
-        progress(f"harmonic solution (the vortex method) at {REFERENCE_K.size} frequencies on {lattice!r}")
-    A_ref = harmonic(lattice, paper_modes(), REFERENCE_K)
-    models = example_models(lattice_data)
+        progress(f"harmonic solution (the vortex method) at {example.REFERENCE_K.size} frequencies on "
+                 f"{result.lattice!r}")
+    A_ref = result.harmonic(example.REFERENCE_K)
+    models = example.models(result.data)
+    curves = [example.figure_curves(number, models, result.data, example.FIGURE_K, example.REFERENCE_K, A_ref)
+              for number in example.FIGURES]
     paths = []
-    for number in FIGURES:
-        curves = figure_curves(number, models, lattice_data, FIGURE_K, None, REFERENCE_K, A_ref)
-        fig = plotting.paper_figure(curves, FIGURE_K)
-        path = out / f"fig{number}.{fmt}"
-        fig.savefig(path)
-        plt.close(fig)
+    for number, figure in zip(example.FIGURES, curves):
+        fig = plotting.paper_figure(figure)
+        try:
+            path = atomic_write(out / f"fig{number}.{fmt}", lambda tmp, fig=fig: fig.savefig(tmp, format=fmt))
+        finally:
+            plt.close(fig)
         paths.append(path)
         if progress:
             progress(f"wrote {path}")
     return paths
 
 
-def table2_text(rows=None) -> str:
-    """Table 2's poles, ours beside the printed ones, as a fixed-width text table."""
-    rows = table2_rows() if rows is None else rows
-    source = rows[0]["source"] if rows else "printed Table 1"
-    ours = "ours (from Table 1)" if source == "printed Table 1" else f"ours ({source})"
-    lines = [f"{'model':5} {'pole':>4}  {ours:>22}  {'printed Table 2':>20}  {'rel. diff':>9}  model stable"]
-    for r in rows:
-        ours = format_complex(r["re"], r["im"], 4)
-        printed = format_complex(r["printed_re"], r["printed_im"], 4)
-        lines.append(f"{r['model']:5} {r['pole']:>4}  {ours:>22}  {printed:>20}  {r['relative_difference']:>9.1%}  "
-                     f"{'yes' if r['stable'] else 'NO'}")
-    return "\n".join(lines)
+def reproduce(out, fmt: str = "png", progress=None) -> list:
+    """The command line's work: compute Tables 1 and 2 and Figs. 2-6, then write each file once.
 
-
-def format_complex(re, im, digits: int = 4) -> str:
-    """a + bj as text with `digits` significant digits; a real number (b = 0) without the j."""
-    if im == 0:
-        return f"{re:.{digits}g}"
-    return f"{re:.{digits}g} {'+' if im > 0 else '-'} {abs(im):.{digits}g}j"
-
-
-#: The paper's way of speaking about accuracy: low (k <= 0.1), middle (0.1 < k <= 1), high (k > 1).
-BANDS = (("k <= 0.1", 0.0, 0.1), ("0.1 < k <= 1", 0.1, 1.0), ("k > 1", 1.0, np.inf))
-
-
-def band_errors(A_model, A_ref, k, bands=BANDS) -> dict:
-    """Largest error of A_model against A_ref in each band of k, relative to the band's largest |A_ref|.
-
-    A_model, A_ref: (len(k),) complex, one matrix element; k: (len(k),).  Normalising by the band's
-    largest |A_ref| keeps the number meaningful where an element passes near zero (A_11 vanishes at
-    k = 0: the bending mode has no steady force).
+    Returns the paths written.  ValueError for a bad `out` or `fmt`, or a target that is a directory,
+    before anything is computed.
     """
-    k = np.asarray(k, dtype=float)
-    out = {}
-    for name, lo, hi in bands:
-        sel = (k > lo) & (k <= hi) if lo > 0 else (k <= hi)
-        if not np.any(sel):
-            out[name] = np.nan
-            continue
-        out[name] = float(np.max(np.abs(A_model[sel] - A_ref[sel])) / np.max(np.abs(A_ref[sel])))
-    return out
+    _check_format(fmt)
+    out = check_out_dir(out)
+    _check_targets(out, output_names(fmt))
+    say = progress or (lambda message: None)
+    grid = example.GRID
+    say(f"lattice: time response, Markov parameters and steady solution on {grid[0]} x {grid[1]} elements")
+    result = example.lattice()
+    table2 = example.table2_rows() + example.table2_rows(result.data, source="our lattice")
+    table1 = example.table1_rows(result.data)
+    paths = [_write_csv(out / "table1.csv", example.TABLE1_COLUMNS, table1)]
+    say(f"wrote {paths[-1]}")
+    paths.append(_write_csv(out / "table2.csv", example.TABLE2_COLUMNS, table2))
+    say(f"wrote {paths[-1]} (from the printed Table 1 and from our lattice)")
+    paths += write_figures(out, result, fmt, progress=progress)
+    return paths
 
 
-# ------------------------------------------------------------------ the example, from our lattice
-#: The grid of the reproduction: nc x ns elements on the semispan (dt = dx = 0.1).  Element edges fall on
-#: the flap's hinge (x = 0.2) and inboard edge (y = 3.6) when nc and ns are multiples of 5.
-EXAMPLE_GRID = (20, 30)
-
-#: The paper's Figs. 2-6: element (i, j), memory part only or the whole A(k), amplitude in dB or linear.
-FIGURES = {
-    2: dict(element=(0, 0), memory=False, db=True,
-            caption="Fig. 2 Bode plot of generalized force of bending mode due to bending mode motion."),
-    3: dict(element=(0, 0), memory=True, db=False,
-            caption="Fig. 3 Bode plot of memory component in generalized force of bending mode due to bending "
-                    "mode motion."),
-    4: dict(element=(0, 1), memory=False, db=False,
-            caption="Fig. 4 Bode plot of generalized force of bending mode due to torsion mode motion."),
-    5: dict(element=(0, 2), memory=False, db=False,
-            caption="Fig. 5 Bode plot of generalized force of bending mode due to control mode motion."),
-    6: dict(element=(1, 1), memory=False, db=False,
-            caption="Fig. 6 Bode plot of generalized force of torsion mode due to torsion mode motion."),
-}
-
-#: Reduced frequencies of the figures (the paper's range) and of the "vortex method" points.
-FIGURE_K = np.logspace(-2, 1, 121)
-REFERENCE_K = np.logspace(-2, 1, 31)
+# The example's set-up lived here before it got its own module; the old names still work, with a warning.
+_MOVED = {"EXAMPLE_GRID": "GRID", "example_wing": "wing", "example_data": "data", "example_models": "models",
+          "table1_rows": "table1_rows", "table1_text": "table1_text", "TABLE1_COLUMNS": "TABLE1_COLUMNS",
+          "table2_rows": "table2_rows", "table2_text": "table2_text", "TABLE2_COLUMNS": "TABLE2_COLUMNS",
+          "band_errors": "band_errors", "BANDS": "BANDS", "format_complex": "format_complex",
+          "error_table": "error_table", "error_table_text": "error_table_text",
+          "FIGURE_K": "FIGURE_K", "REFERENCE_K": "REFERENCE_K"}
 
 
-def example_wing(grid=EXAMPLE_GRID):
-    """The paper's AR = 6 wing (chord 2, semispan 6, wall at the root) on an nc x ns lattice."""
-    from .vlm import RectangularWing
-
-    nc, ns = grid
-    return RectangularWing(chord=2.0, semispan=6.0, nc=nc, ns=ns, wall=True)
-
-
-def example_data(grid=EXAMPLE_GRID, n_markov: int = 6):
-    """AeroData of the example from our lattice (Eq. 30 modes), n_markov Markov parameters."""
-    from .modes import paper_modes
-    from .vlm import aero_data
-
-    return aero_data(example_wing(grid), paper_modes(), n_markov=n_markov)
-
-
-def example_models(data) -> dict:
-    """The models of the paper's example from `data`: 0th order, the four of Table 2 and, where the
-    data hold six Markov parameters, the ninth-order pair (p = 3).  {label: FiniteStateModel}."""
-    from .realization import max_order
-
-    specs = [("0th order", 0, False), ("3rd order", 1, False), ("6th order", 2, False),
-             ("3rd order, static condition", 1, True), ("6th order, static condition", 2, True),
-             ("9th order", 3, False), ("9th order, static condition", 3, True)]
-    out = {}
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", IllConditionedWarning)
-        for label, p, static in specs:
-            if p > max_order(data.n_markov, static) or (static and data.minus_int_phi is None):
-                continue
-            out[label] = build_model(data, p, static)
-    return out
-
-
-def figure_curves(number: int, models: dict, data, k, A_ref_k, k_ref, A_ref) -> dict:
-    """What Fig. `number` draws: the stable models' curves and the vortex-method points.
-
-    Unstable models are left out, as in the paper ("an unstable model can not be adopted"), and
-    listed under 'excluded'.  For Fig. 3 the nonmemory part is subtracted from everything.
-    """
-    if number not in FIGURES:
-        raise ValueError(f"the paper's Bode plots are Figs. {sorted(FIGURES)}; got {number!r}")
-    spec = FIGURES[number]
-    i, j = spec["element"]
-    curves, excluded = [], []
-    for label, model in models.items():
-        if not model.is_stable():
-            excluded.append(label)
-            continue
-        if spec["memory"] and model.order == 0:
-            continue
-        A = model.memory_response(k) if spec["memory"] else model.frequency_response(k)
-        curves.append((label, A[:, i, j]))
-    ref = A_ref[:, i, j] - (data.nonmemory_response(k_ref)[:, i, j] if spec["memory"] else 0)
-    return {**spec, "curves": curves, "reference": ("vortex method", k_ref, ref), "excluded": excluded}
-
-
-def error_table(models: dict, data, k, A_ref, elements=((0, 0), (0, 1), (0, 2), (1, 1))) -> list:
-    """Rows (model, element, band errors) against the vortex-method A(k): the paper's words as numbers."""
-    rows = []
-    for label, model in models.items():
-        A = model.frequency_response(k)
-        for i, j in elements:
-            rows.append({"model": label, "stable": model.is_stable(), "element": f"A_{i + 1}{j + 1}",
-                         **band_errors(A[:, i, j], A_ref[:, i, j], k)})
-    return rows
-
-
-def error_table_text(rows) -> str:
-    names = [b[0] for b in BANDS]
-    lines = [f"{'model':30s} {'element':8s}" + "".join(f"{n:>15s}" for n in names)]
-    for r in rows:
-        flag = "" if r["stable"] else "   (unstable)"
-        lines.append(f"{r['model']:30s} {r['element']:8s}" + "".join(f"{r[n]:15.1%}" for n in names) + flag)
-    return "\n".join(lines)
-
-
-TABLE1_COLUMNS = ("matrix", "row", "column", "ours", "printed", "relative_difference")
-_TABLE1_NAMES = ["A2", "A1", "A0", "Phi(0)", "Phi'(0+)", "Phi''(0+)", "Phi'''(0+)", "-int Phi dt"]
-
-
-def _table1_matrices(data):
-    return [data.A2, data.A1, data.A0, *data.markov[:4], data.minus_int_phi]
-
-
-def table1_rows(ours, printed=None) -> list:
-    """Table 1 entry by entry, ours beside the printed one, with the relative difference."""
-    printed = paper.table1() if printed is None else printed
-    rows = []
-    for name, a, b in zip(_TABLE1_NAMES, _table1_matrices(ours), _table1_matrices(printed)):
-        for i in range(3):
-            for j in range(3):
-                rel = float(abs(a[i, j] - b[i, j]) / abs(b[i, j]))
-                rows.append({"matrix": name, "row": i + 1, "column": j + 1, "ours": float(a[i, j]),
-                             "printed": float(b[i, j]), "relative_difference": rel})
-    return rows
-
-
-def table1_text(ours, printed=None) -> str:
-    """Table 1 as the paper prints it (three rows per matrix), ours / printed / difference side by side."""
-    printed = paper.table1() if printed is None else printed
-    lines = [f"{'':12s}{'ours (lattice)':^36s}  {'printed Table 1':^36s}  {'relative difference':^24s}"]
-    for name, a, b in zip(_TABLE1_NAMES, _table1_matrices(ours), _table1_matrices(printed)):
-        for i in range(3):
-            lab = name if i == 0 else ""
-            rel = np.abs(a[i] - b[i]) / np.abs(b[i])
-            lines.append(f"{lab:12s}" + "".join(f"{v:12.4g}" for v in a[i]) + "  "
-                         + "".join(f"{v:12.5g}" for v in b[i]) + "  " + "".join(f"{v:8.0%}" for v in rel))
-    return "\n".join(lines)
+def __getattr__(name):
+    if name in _MOVED:
+        warnings.warn(f"aeroworkbook.reproduce.{name} moved to aeroworkbook.example.{_MOVED[name]}",
+                      DeprecationWarning, stacklevel=2)
+        return getattr(example, _MOVED[name])
+    raise AttributeError(f"module 'aeroworkbook.reproduce' has no attribute {name!r}")

@@ -20,7 +20,7 @@ from .aerodata import AeroData
 from .model import build_model
 from .realization import IllConditionedWarning, markov_sequence, transition_matrix
 
-__all__ = ["half_unit", "perturb_rounding", "pole_spread", "PoleSpread", "match_poles"]
+__all__ = ["half_unit", "printed_digits", "perturb_rounding", "pole_spread", "PoleSpread", "match_poles"]
 
 
 def half_unit(x, digits: int) -> np.ndarray:
@@ -38,7 +38,10 @@ def half_unit(x, digits: int) -> np.ndarray:
 SAMPLINGS = ("vertices", "uniform")
 
 
-SAMPLINGS = ("vertices", "uniform")
+def printed_digits(precision: float) -> int | None:
+    """d if precision = 0.5 10^(1 - d) (half a unit in the d-th significant digit), else None."""
+    d = 1.0 - np.log10(2.0 * float(precision))
+    return int(round(d)) if d >= 1 and abs(d - round(d)) < 1e-9 else None
 
 
 def perturb_rounding(seq, digits: int, rng: np.random.Generator, n_samples: int,
@@ -121,14 +124,16 @@ def pole_spread(data: AeroData, p: int, static: bool = False, n_samples: int = 2
     """Rebuild the model of degree p from n_samples rounding-perturbed copies of data.
 
     See `perturb_rounding` for `sampling`.
-    digits defaults to data.meta['significant_digits'] (5 for the printed Table 1).
+    digits defaults to the number of significant digits that data.precision stands for, when it is
+    half a unit in a decimal digit (precision 5e-5: 5 digits, the printed Table 1).
     The ill-conditioning warning of the nominal build is silenced: conditioning is the
     subject here.  A fixed seed makes the result reproducible.
     """
     if digits is None:
-        digits = data.meta.get("significant_digits")
+        digits = printed_digits(data.precision)
         if digits is None:
-            raise ValueError("the data do not say how many digits they carry: pass digits=")
+            raise ValueError(f"the data's precision {data.precision:.3g} is not half a unit in a printed digit, "
+                             "so it does not say how many digits they carry: pass digits=")
     if n_samples < 1:
         raise ValueError(f"n_samples must be >= 1; got {n_samples}")
     rng = np.random.default_rng(seed)

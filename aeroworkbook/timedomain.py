@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["convolve_response", "nonmemory_force", "memory_force"]
+__all__ = ["convolve_response", "nonmemory_force", "memory_force", "smooth_pulse"]
 
 
 def _uniform(t) -> float:
@@ -64,3 +64,21 @@ def memory_force(t, Phi, q) -> np.ndarray:
         w[[0, -1]] = dt / 2
         out[n] = np.einsum("lij,lj,l->i", Phi[n::-1], q[: n + 1], w)
     return out
+
+
+def smooth_pulse(t, derivative: int = 0, duration: float = 8.0) -> np.ndarray:
+    """q = sin^4(pi t / T) on 0 <= t <= T (zero outside), or its derivative 1, 2 or 3.
+
+    A motion that starts from rest: q and its first three derivatives vanish at t = 0 and t = T,
+    so the convolutions of Eqs. (8)-(13) need no starting terms.  T = duration, in the time b / V.
+    """
+    if derivative not in (0, 1, 2, 3):
+        raise ValueError(f"derivative must be 0, 1, 2 or 3; got {derivative!r}")
+    if not (np.isfinite(duration) and duration > 0):
+        raise ValueError(f"duration must be a positive time; got {duration!r}")
+    t = np.asarray(t, dtype=float)
+    a = np.pi / duration
+    s, c = np.sin(a * t), np.cos(a * t)
+    value = (s**4, 4 * a * s**3 * c, 4 * a**2 * (3 * s**2 * c**2 - s**4),
+             4 * a**3 * (6 * s * c**3 - 10 * s**3 * c))[derivative]
+    return np.where((t >= 0) & (t <= duration), value, 0.0)

@@ -13,7 +13,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import paper, reproduce
+from . import example, paper
 from .model import FiniteStateModel, build_model
 from .realization import IllConditionedWarning, max_order
 
@@ -27,8 +27,8 @@ SOURCES = {
     "our lattice, 40 x 30": (40, 30),
 }
 #: The reference ("vortex method") always comes from a lattice: for the printed Table 1, the default grid.
-REFERENCE_GRID = reproduce.EXAMPLE_GRID
-K = np.logspace(-2, 1, 121)
+REFERENCE_GRID = example.GRID
+K = example.FIGURE_K
 
 
 @lru_cache(maxsize=8)
@@ -39,23 +39,15 @@ def source_data(source: str):
     grid = SOURCES[source]
     if grid is None:
         return paper.table1()
-    from .modes import paper_modes
-    from .vlm import aero_data
-
     # Up to six Markov parameters, as many as the grid's time response supports (error <= 10 %).
-    full = aero_data(reproduce.example_wing(grid), paper_modes(), n_markov=6, max_error=np.inf)
-    errors = [full.meta["relative_error"][f"Phi^({n})(0+)"] for n in range(6)]
-    n = int(np.sum(np.cumprod(np.array(errors) <= 0.1)))
-    return full.replace(markov=full.markov[:n], precision=max(max(errors[:n]), np.finfo(float).eps))
+    result = example.lattice(grid, n_markov=6, max_error=np.inf)
+    return result.truncated(result.supported_markov(0.1))
 
 
 @lru_cache(maxsize=8)
 def reference(grid):
     """(k, A_ref): the lattice's harmonic solution on `grid` at the explorer's reference frequencies."""
-    from .modes import paper_modes
-    from .vlm import harmonic
-
-    return reproduce.REFERENCE_K, harmonic(reproduce.example_wing(grid), paper_modes(), reproduce.REFERENCE_K)
+    return example.REFERENCE_K, example.reference(grid)
 
 
 @dataclass

@@ -46,8 +46,7 @@ def test_era_recovers_a_sampled_exponential_kernel():
     model = aw.build_model(data, 2, method="svd")
     dt = 0.05
     t = dt * (np.arange(400) + 0.5)
-    fake = data.replace(meta={"t": t, "phi": model.response_to_t2(t)})
-    fit = ap.era(fake, order=model.order)
+    fit = ap.era(t, model.response_to_t2(t), model.order, data)
     np.testing.assert_allclose(np.sort(fit.poles().real), np.sort(model.poles().real), rtol=1e-4)
     k = np.array([0.1, 1.0])
     # the residues carry the O(dt^2) error of the third differences that sample the kernel
@@ -61,5 +60,5 @@ def test_bad_inputs():
         ap.roger(k, A, [-0.1])
     with pytest.raises(ValueError, match="need k"):
         ap.roger(k, A[:3], [0.1])
-    with pytest.raises(ValueError, match="sampled time response"):
-        ap.era(aw.paper.table1(), 3)
+    with pytest.raises(ValueError, match="ERA needs t"):
+        ap.era(np.arange(10.0), np.zeros((10, 2, 2)), 3, aw.paper.table1())

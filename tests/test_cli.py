@@ -96,3 +96,92 @@ def test_help_runs_as_module():
     out = subprocess.run([sys.executable, "-m", "aeroworkbook", "reproduce", "--help"],
                          capture_output=True, text=True, check=True).stdout
     assert "table2.csv" in out and "--out" in out and "--format" in out
+
+
+# Issue 13, finding 8: each file written once, atomically; one line on failure; no partial file.
+def _no_leftovers(out):
+    return sorted(p.name for p in out.iterdir() if p.name.startswith("."))
+
+
+def test_cli_writes_table2_once_with_both_sources(tmp_path, monkeypatch):
+    from aeroworkbook import reproduce
+
+    written = []
+    real = reproduce._write_csv
+    monkeypatch.setattr(reproduce, "_write_csv", lambda path, *a: written.append(path.name) or real(path, *a))
+    assert main(["reproduce", "--out", str(tmp_path)]) == 0
+    assert written == ["table1.csv", "table2.csv"]
+    rows = list(csv.DictReader((tmp_path / "table2.csv").open()))
+    assert {r["source"] for r in rows} == {"printed Table 1", "our lattice"}
+    assert _no_leftovers(tmp_path) == []
+
+
+def test_cli_ctrl_c_leaves_no_partial_file_and_exits_130(tmp_path, monkeypatch, capsys):
+    """Ctrl-C while table2.csv is being written: exit 130, one line, no table2.csv, no temporary file."""
+    from aeroworkbook import reproduce
+
+    real = reproduce._write_csv
+
+    def interrupted(path, columns, rows):
+        if path.name == "table2.csv":
+            def write(tmp):
+                tmp.write_text("source,model\nprinted Table 1,2a\n")     # half written, then Ctrl-C
+                raise KeyboardInterrupt
+            return reproduce.atomic_write(path, write)
+        return real(path, columns, rows)
+
+    monkeypatch.setattr(reproduce, "_write_csv", interrupted)
+    assert main(["reproduce", "--out", str(tmp_path)]) == 130
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1].startswith("error: interrupted")
+    assert not (tmp_path / "table2.csv").exists()
+    assert _no_leftovers(tmp_path) == []
+
+
+def test_cli_directory_named_table1_csv_fails_before_writing_anything(tmp_path, capsys):
+    (tmp_path / "table1.csv").mkdir()
+    assert main(["reproduce", "--out", str(tmp_path)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"error: cannot write {str(tmp_path / 'table1.csv')!r}: it exists and is not a regular file"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["table1.csv"]
+
+
+def test_cli_full_disk_says_one_line_and_leaves_no_partial_file(tmp_path, monkeypatch, capsys):
+    """A full disk while a figure is saved: one line naming the file and the cause, exit 1, no fig file."""
+    import errno
+
+    from matplotlib.figure import Figure
+
+    def full(self, fname, *args, **kwargs):
+        with open(fname, "wb") as fh:
+            fh.write(b"\x89PNG\r\n\x1a\n")
+        raise OSError(errno.ENOSPC, "No space left on device", str(fname))
+
+    monkeypatch.setattr(Figure, "savefig", full)
+    assert main(["reproduce", "--out", str(tmp_path)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1].startswith("error: cannot write ") and err[-1].endswith("No space left on device")
+    assert "Traceback" not in "".join(err)
+    assert not any(p.name.startswith("fig") for p in tmp_path.iterdir())
+    assert _no_leftovers(tmp_path) == []
+
+
+def test_cli_refuses_an_empty_out(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert main(["reproduce", "--out", ""]) == 1
+    assert capsys.readouterr().err.strip() == (
+        "error: the output directory must be named: got an empty path (pass --out DIR)")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_cli_unexpected_failure_is_one_line(tmp_path, monkeypatch, capsys):
+    from aeroworkbook import example
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("lattice exploded\nsecond line")
+
+    monkeypatch.setattr(example, "lattice", broken)
+    assert main(["reproduce", "--out", str(tmp_path)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1] == "error: RuntimeError: lattice exploded second line"
+    assert list(tmp_path.iterdir()) == []

@@ -84,11 +84,11 @@ def test_static_and_lattice_checks():
 
 @pytest.fixture(scope="module")
 def example():
-    data = aw.reproduce.example_data()
-    models = aw.reproduce.example_models(data)
+    data = aw.example.data()
+    models = aw.example.models(data)
     k = np.logspace(-2, 1, 31)
-    A_ref = aw.vlm.harmonic(aw.reproduce.example_wing(), aw.modes.paper_modes(), k)
-    return models, aw.reproduce.error_table(models, data, k, A_ref)
+    A_ref = aw.vlm.harmonic(aw.example.wing(), aw.modes.paper_modes(), k)
+    return models, aw.example.error_table(models, data, k, A_ref)
 
 
 def test_example_checks(example):

@@ -7,7 +7,7 @@ import pytest
 
 import aeroworkbook as aw
 from aeroworkbook import theodorsen as th
-from aeroworkbook.flutter import ModalSystem, TypicalSection, interpolate_A
+from aeroworkbook.flutter import TypicalSection, interpolate_A
 
 TEXTBOOK = dict(a=-0.2, e=-0.1, mu=20.0, r2=6 / 25, sigma=0.4)
 
@@ -58,17 +58,16 @@ def test_state_space_at_low_speed_is_the_structure_with_added_mass(section):
 
 
 def test_wing_state_space_matches_pk_on_the_lattice():
-    modes = aw.modes.paper_modes()
-    masses = np.array([aw.modes.generalized_mass(m) for m in modes])
-    sigma = np.array([0.25, 1.0, 1.6])
-    wing = ModalSystem(np.diag(masses), np.diag(masses * sigma**2), 0.0113)
+    wing = aw.example.structure()
+    assert wing.nu == pytest.approx(0.0113, abs=1e-4)
+    np.testing.assert_allclose(np.diag(wing.K) / np.diag(wing.M), [0.25**2, 1.0, 1.6**2])
     k_grid = np.logspace(-3, 1.5, 200)
-    A = aw.vlm.harmonic(aw.reproduce.example_wing(), modes, k_grid)
+    A = aw.example.reference(k=k_grid)
     pk = wing.flutter_pk(interpolate_A(k_grid, A), U_max=10)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", aw.IllConditionedWarning)
-        model = aw.build_model(aw.reproduce.example_data(), 2, static=True)
-        unstable = aw.build_model(aw.reproduce.example_data(), 1, static=True)
+        model = aw.build_model(aw.example.data(), 2, static=True)
+        unstable = aw.build_model(aw.example.data(), 1, static=True)
     ss = wing.flutter_state_space(model, U_max=10)
     assert ss.speed == pytest.approx(pk.speed, rel=0.01)
     assert ss.frequency == pytest.approx(pk.frequency, rel=0.02)

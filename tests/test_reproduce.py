@@ -3,15 +3,14 @@
 import numpy as np
 import pytest
 
-import aeroworkbook as aw
-from aeroworkbook import reproduce as rep
+from aeroworkbook import example as ex
 
 
 @pytest.fixture(scope="module")
 def example():
-    data = rep.example_data()
-    models = rep.example_models(data)
-    A_ref = aw.vlm.harmonic(rep.example_wing(), aw.modes.paper_modes(), rep.REFERENCE_K)
+    data = ex.data()
+    models = ex.models(data)
+    A_ref = ex.reference()
     return data, models, A_ref
 
 
@@ -45,44 +44,60 @@ def test_static_models_equal_the_steady_matrix_at_k0(example):
 
 def test_figure_data_come_from_the_models(example):
     data, models, A_ref = example
-    k = rep.FIGURE_K
-    for number, spec in rep.FIGURES.items():
-        curves = rep.figure_curves(number, models, data, k, None, rep.REFERENCE_K, A_ref)
-        i, j = spec["element"]
-        labels = [c[0] for c in curves["curves"]]
-        assert "3rd order, static condition" in curves["excluded"] and "3rd order, static condition" not in labels
-        for label, values in curves["curves"]:
+    k = ex.FIGURE_K
+    for number, spec in ex.FIGURES.items():
+        curves = ex.figure_curves(number, models, data, k, ex.REFERENCE_K, A_ref)
+        assert curves.spec is spec and spec.number == number
+        i, j = spec.element
+        labels = [c[0] for c in curves.curves]
+        assert "3rd order, static condition" in curves.excluded and "3rd order, static condition" not in labels
+        for label, values in curves.curves:
             m = models[label]
-            expected = m.memory_response(k) if spec["memory"] else m.frequency_response(k)
+            expected = m.memory_response(k) if spec.memory else m.frequency_response(k)
             np.testing.assert_array_equal(values, expected[:, i, j])
-        ref_values = curves["reference"][2]
-        if spec["memory"]:
+        ref_values = curves.reference[2]
+        if spec.memory:
             assert "0th order" not in labels
-            np.testing.assert_allclose(ref_values, A_ref[:, i, j] - data.nonmemory_response(rep.REFERENCE_K)[:, i, j])
+            np.testing.assert_allclose(ref_values, A_ref[:, i, j] - data.nonmemory_response(ex.REFERENCE_K)[:, i, j])
         else:
             np.testing.assert_array_equal(ref_values, A_ref[:, i, j])
     with pytest.raises(ValueError, match="Figs"):
-        rep.figure_curves(7, models, data, k, None, rep.REFERENCE_K, A_ref)
+        ex.figure_curves(7, models, data, k, ex.REFERENCE_K, A_ref)
 
 
 def test_error_table_answers_the_papers_questions(example):
     data, models, _ = example
     k = np.logspace(-2, 1, 61)
-    A_ref = aw.vlm.harmonic(rep.example_wing(), aw.modes.paper_modes(), k)
-    rows = rep.error_table(models, data, k, A_ref)
+    rows = ex.error_table(models, data, k, ex.reference(k=k))
 
     def worst(model, band):
-        return max(r[band] for r in rows if r["model"] == model)
+        return ex.worst_error(rows, model, band)
 
     assert worst("6th order", "0.1 < k <= 1") < worst("3rd order", "0.1 < k <= 1") / 3
     assert worst("6th order, static condition", "k <= 0.1") < worst("6th order", "k <= 0.1")
     assert worst("3rd order", "k <= 0.1") < worst("0th order", "k <= 0.1")
-    text = rep.error_table_text(rows)
+    text = ex.error_table_text(rows)
     assert "(unstable)" in text and "k > 1" in text
 
 
 def test_band_errors_normalisation():
     k = np.array([0.05, 0.5, 5.0])
     ref = np.array([1.0, 2.0, 4.0])
-    err = rep.band_errors(ref * 1.1, ref, k)
+    err = ex.band_errors(ref * 1.1, ref, k)
     assert err == pytest.approx({"k <= 0.1": 0.1, "0.1 < k <= 1": 0.1, "k > 1": 0.1})
+
+
+def test_old_reproduce_names_forward_to_the_example_module_with_a_warning():
+    from aeroworkbook import reproduce
+
+    with pytest.warns(DeprecationWarning, match="moved to aeroworkbook.example.wing"):
+        assert reproduce.example_wing is ex.wing
+    with pytest.raises(AttributeError):
+        reproduce.no_such_name  # noqa: B018
+
+
+def test_reproduce_only_writes_the_command_line_outputs():
+    from aeroworkbook import reproduce
+
+    assert set(reproduce.__all__) == {"FORMATS", "check_out_dir", "output_names", "atomic_write", "write_table1",
+                                      "write_table2", "write_figures", "reproduce"}

@@ -54,6 +54,6 @@ def test_bad_arguments(table1):
     with pytest.raises(ValueError, match="sampling must be one of"):
         pole_spread(table1, 1, sampling="gaussian")
     with pytest.raises(ValueError, match="digits"):
-        pole_spread(table1.replace(meta={}), 1)
+        pole_spread(table1.replace(precision=1e-3), 1)   # not half a unit in a digit
     with pytest.raises(ValueError, match="n_samples"):
         pole_spread(table1, 1, n_samples=0)

@@ -14,11 +14,19 @@ HP = [aw.modes.heave(), aw.modes.pitch(0.0)]
 
 
 def smooth_pulse(t, d=0, T=4.0):
-    """sin^4(pi t / T) on [0, T]: q, q', q'', q''' all vanish at the start."""
-    a = np.pi / T
-    s, c = np.sin(a * t), np.cos(a * t)
-    v = [s**4, 4 * a * s**3 * c, 4 * a * a * (3 * s * s * c * c - s**4), 4 * a**3 * (6 * s * c**3 - 10 * s**3 * c)][d]
-    return np.where((t >= 0) & (t <= T), v, 0.0)
+    return td.smooth_pulse(t, d, T)
+
+
+def test_smooth_pulse_derivatives_are_consistent():
+    """Each derivative of sin^4 is the numerical derivative of the one before."""
+    t = np.linspace(-1.0, 5.0, 6001)
+    for d in (1, 2, 3):
+        slope = np.gradient(td.smooth_pulse(t, d - 1, 4.0), t)
+        inside = np.abs(t - 2.0) < 1.99                         # central differences away from the ends
+        np.testing.assert_allclose(slope[inside], td.smooth_pulse(t, d, 4.0)[inside], atol=1e-4)
+    assert td.smooth_pulse(-0.5) == 0 and td.smooth_pulse(4.0, 0, 4.0) == pytest.approx(0, abs=1e-30)
+    with pytest.raises(ValueError, match="derivative"):
+        td.smooth_pulse(t, 4)
 
 
 @pytest.fixture(autouse=True)
@@ -115,8 +123,8 @@ def test_modes_helpers_eq1_3_4_6():
 
 def test_finite_state_model_tracks_the_lattice_for_a_flap_pulse():
     """Issue 7, part 4: a smooth control-surface pulse, model (scipy lsim) against direct marching."""
-    data = aw.reproduce.example_data()
-    wing = aw.reproduce.example_wing()
+    data = aw.example.data()
+    wing = aw.example.wing()
     modes = aw.modes.paper_modes()
     L, dt = 200, wing.dx
     tl = dt * np.arange(1, L + 1)

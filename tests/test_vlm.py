@@ -65,12 +65,13 @@ def test_2d_markov_parameters_against_exact_series():
     ex = np.array([exact.A2, exact.A1, exact.A0, *exact.markov])
     est = {}
     for nc in (40, 80):
-        d = vlm.aero_data(vlm.Airfoil(nc=nc), HP, n_markov=6)
+        res = vlm.lattice_result(vlm.Airfoil(nc=nc), HP, n_markov=6)
+        d = res.data
         est[nc] = np.array([d.A2, d.A1, d.A0, *d.markov])
         rel = np.abs(est[nc] - ex).max(axis=(1, 2)) / np.abs(ex).max(axis=(1, 2))
         assert np.all(rel[:7] < 1.5 * 40 / nc * 0.013), rel   # O(dx): 1.3 % at nc = 40 through Phi^(3)
         assert np.all(rel[7:] < 0.05), rel                    # Phi^(4), Phi^(5): fit-limited
-        assert d.meta["relative_error"]["Phi^(5)(0+)"] < 0.05
+        assert res.relative_error["Phi^(5)(0+)"] < 0.05
     # Extrapolation in dt = dx removes the first-order error of the lattice.
     rich = vlm.richardson(est[40], est[80])
     rel = np.abs(rich - ex).max(axis=(1, 2)) / np.abs(ex).max(axis=(1, 2))
@@ -156,7 +157,8 @@ def test_models_from_our_data(nc, ns):
     so one pole is noise.  Truncating S0 at that precision (method='svd', the paper's footnote)
     gives stable models on every grid.
     """
-    data = vlm.aero_data(vlm.RectangularWing(2.0, 6.0, nc, ns), aw.modes.paper_modes(), n_markov=6)
+    result = vlm.lattice_result(vlm.RectangularWing(2.0, 6.0, nc, ns), aw.modes.paper_modes(), n_markov=6)
+    data = result.data
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", aw.IllConditionedWarning)
         assert aw.build_model(data, 1).is_stable()
@@ -168,7 +170,8 @@ def test_models_from_our_data(nc, ns):
         for static in (False, True):
             assert aw.build_model(data, p, static, method="svd").is_stable(), (p, static)
     # The differentiation supports six Markov parameters on these grids (Phi^(5) to better than 10 %).
-    assert data.meta["relative_error"]["Phi^(5)(0+)"] < 0.1
+    assert result.relative_error["Phi^(5)(0+)"] < 0.1
+    assert result.supported_markov(0.1) == 6
 
 
 def test_time_response_shapes_and_first_sample():

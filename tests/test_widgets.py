@@ -33,7 +33,7 @@ def test_lattice_source_curves_and_reference():
     assert label == "vortex method" and ref.shape == k_ref.shape
     # the model follows the reference at k = 0 (static condition) to within 1 %
     A0 = s.model.frequency_response([0.0])[0, 0, 1]
-    assert abs(A0 - aw.vlm.harmonic(aw.reproduce.example_wing(), aw.modes.paper_modes(), [0.0])[0, 0, 1]) < 1e-8
+    assert abs(A0 - aw.vlm.harmonic(aw.example.wing(), aw.modes.paper_modes(), [0.0])[0, 0, 1]) < 1e-8
 
 
 def test_p0_and_bad_inputs():

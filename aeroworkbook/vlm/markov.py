@@ -24,10 +24,16 @@ differentiation"; we fit and differentiate:
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from functools import cached_property
+from types import MappingProxyType
+
 import numpy as np
 from numpy.polynomial import Chebyshev
 
-__all__ = ["derivatives_at_zero", "richardson", "aero_data", "WINDOWS"]
+from ..aerodata import AeroData
+
+__all__ = ["derivatives_at_zero", "richardson", "aero_data", "lattice_result", "LatticeResult", "WINDOWS"]
 
 #: Fit windows T (in semichords of travel, t = V t* / b) and the degree rule D = 10 + 2 T, D + 2.
 WINDOWS = (2.0, 3.0, 4.0)
@@ -85,18 +91,99 @@ def richardson(coarse, fine, ratio: float = 2.0, order: int = 1):
     return (factor * np.asarray(fine) - np.asarray(coarse)) / (factor - 1.0)
 
 
-def aero_data(lattice, modes, n_markov: int = 4, max_error: float = 0.1, windows=WINDOWS,
-              cache: bool = True):
-    """AeroData from the lattice: A2, A1, A0 and Phi^(n)(0+), n < n_markov, from the time response
-    to q = t^2/2, Eqs. (7), (10) and (12), by `derivatives_at_zero`, and -int Phi = A0 - Q_st with Q_st from
-    the horseshoe solution (Eqs. 26, A6-A7).
+@dataclass(frozen=True, eq=False)
+class LatticeResult:
+    """What the lattice computed for one wing and one list of modes, as `lattice_result` returns it.
 
-    Raises ValueError if the estimated error of a requested Markov parameter exceeds max_error
-    (relative to its largest entry): the response does not support that many.  The estimates are
-    in `meta['relative_error']`; `precision` is the largest of them for the Markov parameters.
+    Attributes
+    ----------
+    data : AeroData
+        A2, A1, A0, the Markov parameters Phi^(n)(0+) and -int Phi dt (Eqs. 12, 17, 28).
+    t : (L,) array
+        The sample times (l - 1/2) dt of the response, Eq. (10).
+    phi : (L, m, m) array
+        Phi°(t), the generalized forces due to q_j = t^2/2 (Eq. 7), at t.
+    derivatives, errors : (3 + n_markov, m, m) arrays
+        The estimates of Phi°, Phi°', Phi°'' and Phi^(n) at 0+ (Eq. 12) and their estimated
+        absolute errors (half the range of the fits, see `derivatives_at_zero`).
+    relative_error : dict
+        {'A2': ..., 'A1': ..., 'A0': ..., 'Phi^(0)(0+)': ...}: each error relative to the largest
+        entry of its matrix.
+    steady : (m, m) array
+        Q_st = A0 + int Phi dt from the horseshoe solution, Eqs. (26), (A6)-(A7).
+    lattice, modes
+        What it was computed on; `operators` rebuilds the lattice's influence matrices on demand
+        and `harmonic(k)` gives the "vortex method" A(k) on the same lattice and modes.
+    """
+
+    data: AeroData
+    t: np.ndarray
+    phi: np.ndarray
+    derivatives: np.ndarray
+    errors: np.ndarray
+    relative_error: dict
+    steady: np.ndarray
+    lattice: object
+    modes: tuple
+    windows: tuple = WINDOWS
+
+    def __post_init__(self):
+        for name in ("t", "phi", "derivatives", "errors", "steady"):
+            arr = np.array(getattr(self, name), dtype=float)
+            arr.setflags(write=False)
+            object.__setattr__(self, name, arr)
+        object.__setattr__(self, "relative_error", MappingProxyType(dict(self.relative_error)))
+        object.__setattr__(self, "modes", tuple(self.modes))
+
+    @property
+    def n_markov(self) -> int:
+        """How many Markov parameters were estimated."""
+        return self.data.n_markov
+
+    def markov_errors(self) -> np.ndarray:
+        """(n_markov,) the relative error estimate of each Markov parameter Phi^(n)(0+)."""
+        return np.array([self.relative_error[f"Phi^({n})(0+)"] for n in range(self.n_markov)])
+
+    def supported_markov(self, max_error: float = 0.1) -> int:
+        """How many leading Markov parameters have an estimated relative error <= max_error."""
+        ok = self.markov_errors() <= max_error
+        return int(np.sum(np.cumprod(ok)))
+
+    def truncated(self, n_markov: int) -> AeroData:
+        """The data with only the first n_markov Markov parameters, `precision` the largest of their errors."""
+        if isinstance(n_markov, bool) or not isinstance(n_markov, (int, np.integer)) \
+                or not 1 <= n_markov <= self.n_markov:
+            raise ValueError(f"n_markov must be a whole number from 1 to {self.n_markov}; got {n_markov!r}")
+        prec = float(max(self.markov_errors()[:n_markov].max(), np.finfo(float).eps))
+        return self.data.replace(markov=self.data.markov[:n_markov], precision=prec)
+
+    @cached_property
+    def operators(self):
+        """The lattice's `Operators` for these modes (influence matrices, factorised wing matrix)."""
+        from .solver import Operators
+
+        return Operators(self.lattice, self.modes, rows=self.t.size - 1 if self.t.size > 1 else 1)
+
+    def harmonic(self, k, wake_length: float | None = None) -> np.ndarray:
+        """A(k) of the same lattice and modes by simple harmonic analysis, (len(k), m, m); see `harmonic`."""
+        from .harmonic import harmonic
+
+        return harmonic(self.lattice, self.modes, k, wake_length=wake_length)
+
+
+def lattice_result(lattice, modes, n_markov: int = 4, max_error: float = 0.1, windows=WINDOWS,
+                   cache: bool = True) -> LatticeResult:
+    """The lattice's data for the finite-state model: A2, A1, A0 and Phi^(n)(0+), n < n_markov, from
+    the time response to q = t^2/2, Eqs. (7), (10) and (12), by `derivatives_at_zero`, and
+    -int Phi = A0 - Q_st with Q_st from the horseshoe solution (Eqs. 26, A6-A7).
+
+    Returns a `LatticeResult`: the AeroData together with the sampled response Phi°(t), the error
+    estimates and the lattice.  Raises ValueError if the estimated error of a requested Markov
+    parameter exceeds max_error (relative to its largest entry): the response does not support that
+    many (max_error=inf accepts any; then `supported_markov()` says how many are good).  The data's
+    `precision` is the largest estimated error of its Markov parameters.
     Cost: one factorisation, a march of about 4 / dx steps, 6 polynomial fits.
     """
-    from ..aerodata import AeroData
     from .cache import cached, mode_fingerprint
     from .march import time_response
     from .solver import Operators
@@ -130,11 +217,22 @@ def aero_data(lattice, modes, n_markov: int = 4, max_error: float = 0.1, windows
             "lattice chordwise (smaller dt = dx), or ask for fewer"
         )
     A2, A1, A0 = est[0], est[1], est[2]
-    return AeroData(
+    data = AeroData(
         A2=A2, A1=A1, A0=A0, markov=est[3:], minus_int_phi=A0 - r["steady"],
         mode_names=tuple(mo.name for mo in modes),
         source=f"vortex lattice {lattice!r}",
         precision=float(max(rel[3:].max(), np.finfo(float).eps)),
-        meta={"relative_error": dict(zip(names, rel.tolist())), "t": r["t"], "phi": r["phi"],
-              "steady": r["steady"], "lattice": lattice},
+        meta={"producer": "aeroworkbook.vlm.lattice_result", "lattice": repr(lattice),
+              "n_markov": int(n_markov), "windows": tuple(float(T) for T in windows)},
     )
+    return LatticeResult(data=data, t=r["t"], phi=r["phi"], derivatives=est, errors=err,
+                         relative_error=dict(zip(names, rel.tolist())), steady=r["steady"],
+                         lattice=lattice, modes=tuple(modes), windows=tuple(windows))
+
+
+def aero_data(lattice, modes, n_markov: int = 4, max_error: float = 0.1, windows=WINDOWS,
+              cache: bool = True):
+    """AeroData from the lattice: A2, A1, A0 of Eq. (12), Phi^(n)(0+) of Eq. (17) and -int Phi dt (28),
+    that is `lattice_result(...).data` (see there); use `lattice_result` to keep the sampled response
+    Phi°(t), the error estimates and the lattice as well."""
+    return lattice_result(lattice, modes, n_markov, max_error, windows, cache).data

@@ -1,0 +1,336 @@
+"""The paper's example set up once: the AR = 6 wing, its modes, the grids, the data, the models of
+Table 2, the figure specifications of Figs. 2-6 and the accuracy bands the paper speaks in.
+
+    from aeroworkbook import example
+    res = example.lattice()            # LatticeResult on the default grid: .data, .t, .phi, errors
+    data = example.data()              # its AeroData (six Markov parameters)
+    models = example.models(data)      # {label: FiniteStateModel}: 0th order, Table 2's four, 9th order
+    A_ref = example.reference()        # the "vortex method" A(k) at REFERENCE_K
+    curves = example.figure_curves(2, models, data, example.FIGURE_K, example.REFERENCE_K, A_ref)
+
+The notebooks, the explorer and the command line (`aeroworkbook.reproduce`) all read it from here.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import paper
+from .model import build_model
+from .realization import IllConditionedWarning, max_order
+from .rounding import match_poles
+
+__all__ = ["GRID", "GRIDS", "N_MARKOV", "wing", "modes", "lattice", "data", "models", "reference",
+           "AIR_DENSITY", "SEMICHORD", "MASS_PER_AREA", "NATURAL_FREQUENCIES", "REFERENCE_FREQUENCY",
+           "mass_ratio", "structure", "airspeed",
+           "MODEL_SPECS", "FigureSpec", "FIGURES", "FIGURE_K", "REFERENCE_K", "FigureCurves", "figure_curves",
+           "BANDS", "band_errors", "error_table", "error_table_text", "worst_error", "format_complex",
+           "TABLE1_COLUMNS", "table1_rows", "table1_text", "TABLE2_COLUMNS", "table2_rows", "table2_text"]
+
+#: The grid of the reproduction: nc x ns elements on the semispan (dt = dx = 0.1).  Element edges fall on
+#: the flap's hinge (x = 0.2) and inboard edge (y = 3.6) when nc and ns are multiples of 5.
+GRID = (20, 30)
+
+#: The grids the explorer offers, coarse to fine (nc x ns on the semispan).
+GRIDS = ((10, 15), (20, 30), (40, 30))
+
+#: Markov parameters estimated for the example: enough for p = 3 (the ninth-order models).
+N_MARKOV = 6
+
+
+def wing(grid=GRID):
+    """The paper's AR = 6 wing (chord 2, semispan 6, wall at the root) on an nc x ns lattice."""
+    from .vlm import RectangularWing
+
+    nc, ns = grid
+    return RectangularWing(chord=2.0, semispan=6.0, nc=nc, ns=ns, wall=True)
+
+
+def modes() -> list:
+    """The example's bending, torsion and control modes, Eq. (30)."""
+    from .modes import paper_modes
+
+    return paper_modes()
+
+
+def lattice(grid=GRID, n_markov: int = N_MARKOV, max_error: float = 0.1):
+    """The `vlm.LatticeResult` of the example on `grid`: AeroData, Phi°(t), error estimates, lattice.
+
+    max_error=inf returns whatever the grid gives; `supported_markov()` then says how many of the
+    Markov parameters are good to 10 %.
+    """
+    from .vlm import lattice_result
+
+    return lattice_result(wing(grid), modes(), n_markov=n_markov, max_error=max_error)
+
+
+def data(grid=GRID, n_markov: int = N_MARKOV):
+    """AeroData of the example from our lattice (Eq. 30 modes), n_markov Markov parameters."""
+    return lattice(grid, n_markov).data
+
+
+def reference(grid=GRID, k=None) -> np.ndarray:
+    """The lattice's harmonic A(k) ("vortex method") on `grid`, at k (REFERENCE_K by default)."""
+    from .vlm import harmonic
+
+    return harmonic(wing(grid), modes(), REFERENCE_K if k is None else k)
+
+
+# ------------------------------------------------------------------ a structure for the wing (ours, not the paper's)
+#: The paper gives no structure.  Ours is a plausible wind-tunnel model: an aluminium plate of chord
+#: 0.2 m (semichord b = 0.1 m), 2 mm thick (5.4 kg/m^2, the reference mass per area, so mu = 1), in
+#: sea-level air, with natural frequencies 10 Hz (bending), 40 Hz (torsion, the reference) and 64 Hz (flap).
+AIR_DENSITY = 1.225            # kg/m^3, sea level
+SEMICHORD = 0.1                # m
+MASS_PER_AREA = 5.4            # kg/m^2
+NATURAL_FREQUENCIES = (10.0, 40.0, 64.0)   # Hz: bending, torsion, control
+REFERENCE_FREQUENCY = 40.0     # Hz: omega_ref, the torsion mode's
+
+
+def mass_ratio() -> float:
+    """nu = rho b / (2 mass per area) of the Nomenclature, for the structure above (0.0113)."""
+    return AIR_DENSITY * SEMICHORD / (2 * MASS_PER_AREA)
+
+
+def structure():
+    """The wing's `flutter.ModalSystem`: generalized masses of Eq. (3) with mu = 1, K = M (omega / omega_ref)^2."""
+    from .flutter import ModalSystem
+    from .modes import generalized_mass
+
+    masses = np.array([generalized_mass(mode) for mode in modes()])
+    sigma = np.array(NATURAL_FREQUENCIES) / REFERENCE_FREQUENCY
+    return ModalSystem(np.diag(masses), np.diag(masses * sigma**2), mass_ratio())
+
+
+def airspeed(speed: float) -> float:
+    """V in m/s for the dimensionless speed U = V / (b omega_ref) of `flutter`."""
+    return float(speed) * SEMICHORD * 2 * np.pi * REFERENCE_FREQUENCY
+
+
+#: The models of the example: (label, p, static).  The first five are the 0th order and Table 2's four.
+MODEL_SPECS = (("0th order", 0, False), ("3rd order", 1, False), ("6th order", 2, False),
+               ("3rd order, static condition", 1, True), ("6th order, static condition", 2, True),
+               ("9th order", 3, False), ("9th order, static condition", 3, True))
+
+
+def models(data) -> dict:
+    """The models of the paper's example from `data`: 0th order, the four of Table 2 and, where the
+    data hold six Markov parameters, the ninth-order pair (p = 3).  {label: FiniteStateModel}."""
+    out = {}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", IllConditionedWarning)
+        for label, p, static in MODEL_SPECS:
+            if p > max_order(data.n_markov, static) or (static and data.minus_int_phi is None):
+                continue
+            out[label] = build_model(data, p, static)
+    return out
+
+
+# ------------------------------------------------------------------ Figs. 2-6
+@dataclass(frozen=True)
+class FigureSpec:
+    """One of the paper's Bode plots: element (i, j) of A(k), memory part only or the whole, dB or linear."""
+
+    number: int
+    element: tuple
+    memory: bool
+    db: bool
+    caption: str
+
+
+FIGURES = {
+    2: FigureSpec(2, (0, 0), memory=False, db=True,
+                  caption="Fig. 2 Bode plot of generalized force of bending mode due to bending mode motion."),
+    3: FigureSpec(3, (0, 0), memory=True, db=False,
+                  caption="Fig. 3 Bode plot of memory component in generalized force of bending mode due to "
+                          "bending mode motion."),
+    4: FigureSpec(4, (0, 1), memory=False, db=False,
+                  caption="Fig. 4 Bode plot of generalized force of bending mode due to torsion mode motion."),
+    5: FigureSpec(5, (0, 2), memory=False, db=False,
+                  caption="Fig. 5 Bode plot of generalized force of bending mode due to control mode motion."),
+    6: FigureSpec(6, (1, 1), memory=False, db=False,
+                  caption="Fig. 6 Bode plot of generalized force of torsion mode due to torsion mode motion."),
+}
+
+#: Reduced frequencies of the figures (the paper's range) and of the "vortex method" points.
+FIGURE_K = np.logspace(-2, 1, 121)
+REFERENCE_K = np.logspace(-2, 1, 31)
+
+
+@dataclass(frozen=True)
+class FigureCurves:
+    """What one figure draws: the stable models' curves at k and the vortex-method points."""
+
+    spec: FigureSpec
+    k: np.ndarray
+    curves: list                                   # (label, values (len(k),) complex)
+    reference: tuple                               # ("vortex method", k_ref, values)
+    excluded: list = field(default_factory=list)   # labels of the unstable models left out
+
+    @property
+    def caption(self) -> str:
+        return self.spec.caption
+
+    @property
+    def db(self) -> bool:
+        return self.spec.db
+
+
+def figure_curves(number: int, models: dict, data, k, k_ref, A_ref) -> FigureCurves:
+    """What Fig. `number` draws: the stable models' curves at k and the vortex-method points A_ref at k_ref.
+
+    Unstable models are left out, as in the paper ("an unstable model can not be adopted"), and
+    listed under `excluded`.  For Fig. 3 the nonmemory part is subtracted from everything.
+    """
+    if number not in FIGURES:
+        raise ValueError(f"the paper's Bode plots are Figs. {sorted(FIGURES)}; got {number!r}")
+    spec = FIGURES[number]
+    i, j = spec.element
+    k = np.asarray(k, dtype=float)
+    curves, excluded = [], []
+    for label, model in models.items():
+        if not model.is_stable():
+            excluded.append(label)
+            continue
+        if spec.memory and model.order == 0:
+            continue
+        A = model.memory_response(k) if spec.memory else model.frequency_response(k)
+        curves.append((label, A[:, i, j]))
+    ref = A_ref[:, i, j] - (data.nonmemory_response(k_ref)[:, i, j] if spec.memory else 0)
+    return FigureCurves(spec, k, curves, ("vortex method", k_ref, ref), excluded)
+
+
+# ------------------------------------------------------------------ accuracy in the paper's words
+#: The paper's way of speaking about accuracy: low (k <= 0.1), middle (0.1 < k <= 1), high (k > 1).
+BANDS = (("k <= 0.1", 0.0, 0.1), ("0.1 < k <= 1", 0.1, 1.0), ("k > 1", 1.0, np.inf))
+
+
+def band_errors(A_model, A_ref, k, bands=BANDS) -> dict:
+    """Largest error of A_model against A_ref in each band of k, relative to the band's largest |A_ref|.
+
+    A_model, A_ref: (len(k),) complex, one matrix element; k: (len(k),).  Normalising by the band's
+    largest |A_ref| keeps the number meaningful where an element passes near zero (A_11 vanishes at
+    k = 0: the bending mode has no steady force).
+    """
+    k = np.asarray(k, dtype=float)
+    out = {}
+    for name, lo, hi in bands:
+        sel = (k > lo) & (k <= hi) if lo > 0 else (k <= hi)
+        if not np.any(sel):
+            out[name] = np.nan
+            continue
+        out[name] = float(np.max(np.abs(A_model[sel] - A_ref[sel])) / np.max(np.abs(A_ref[sel])))
+    return out
+
+
+def error_table(models: dict, data, k, A_ref, elements=((0, 0), (0, 1), (0, 2), (1, 1))) -> list:
+    """Rows (model, element, band errors) against the vortex-method A(k): the paper's words as numbers."""
+    rows = []
+    for label, model in models.items():
+        A = model.frequency_response(k)
+        for i, j in elements:
+            rows.append({"model": label, "stable": model.is_stable(), "element": f"A_{i + 1}{j + 1}",
+                         **band_errors(A[:, i, j], A_ref[:, i, j], k)})
+    return rows
+
+
+def worst_error(rows, model: str, band: str) -> float:
+    """The largest error of `model` in `band` over the elements of `error_table` rows."""
+    values = [r[band] for r in rows if r["model"] == model]
+    if not values:
+        raise ValueError(f"no rows for the model {model!r}; the rows hold {sorted({r['model'] for r in rows})}")
+    return max(values)
+
+
+def error_table_text(rows) -> str:
+    names = [b[0] for b in BANDS]
+    lines = [f"{'model':30s} {'element':8s}" + "".join(f"{n:>15s}" for n in names)]
+    for r in rows:
+        flag = "" if r["stable"] else "   (unstable)"
+        lines.append(f"{r['model']:30s} {r['element']:8s}" + "".join(f"{r[n]:15.1%}" for n in names) + flag)
+    return "\n".join(lines)
+
+
+def format_complex(re, im, digits: int = 4) -> str:
+    """a + bj as text with `digits` significant digits; a real number (b = 0) without the j."""
+    if im == 0:
+        return f"{re:.{digits}g}"
+    return f"{re:.{digits}g} {'+' if im > 0 else '-'} {abs(im):.{digits}g}j"
+
+
+# ------------------------------------------------------------------ Tables 1 and 2, ours beside the printed
+TABLE1_COLUMNS = ("matrix", "row", "column", "ours", "printed", "relative_difference")
+TABLE1_NAMES = ("A2", "A1", "A0", "Phi(0)", "Phi'(0+)", "Phi''(0+)", "Phi'''(0+)", "-int Phi dt")
+
+
+def _table1_matrices(data):
+    return [data.A2, data.A1, data.A0, *data.markov[:4], data.minus_int_phi]
+
+
+def table1_rows(ours, printed=None) -> list:
+    """Table 1 entry by entry, ours beside the printed one, with the relative difference."""
+    printed = paper.table1() if printed is None else printed
+    rows = []
+    for name, a, b in zip(TABLE1_NAMES, _table1_matrices(ours), _table1_matrices(printed)):
+        for i in range(3):
+            for j in range(3):
+                rel = float(abs(a[i, j] - b[i, j]) / abs(b[i, j]))
+                rows.append({"matrix": name, "row": i + 1, "column": j + 1, "ours": float(a[i, j]),
+                             "printed": float(b[i, j]), "relative_difference": rel})
+    return rows
+
+
+def table1_text(ours, printed=None) -> str:
+    """Table 1 as the paper prints it (three rows per matrix), ours / printed / difference side by side."""
+    printed = paper.table1() if printed is None else printed
+    lines = [f"{'':12s}{'ours (lattice)':^36s}  {'printed Table 1':^36s}  {'relative difference':^24s}"]
+    for name, a, b in zip(TABLE1_NAMES, _table1_matrices(ours), _table1_matrices(printed)):
+        for i in range(3):
+            lab = name if i == 0 else ""
+            rel = np.abs(a[i] - b[i]) / np.abs(b[i])
+            lines.append(f"{lab:12s}" + "".join(f"{v:12.4g}" for v in a[i]) + "  "
+                         + "".join(f"{v:12.5g}" for v in b[i]) + "  " + "".join(f"{v:8.0%}" for v in rel))
+    return "\n".join(lines)
+
+
+TABLE2_COLUMNS = ("source", "model", "p", "static", "order", "pole", "re", "im", "stable",
+                  "printed_re", "printed_im", "relative_difference")
+
+
+def table2_rows(data=None, source: str = "printed Table 1") -> list:
+    """One row per pole of the four models of Table 2, built from `data` (the printed Table 1
+    by default), beside the printed pole it matches.  `stable` is the whole model's stability."""
+    data = paper.table1() if data is None else data
+    rows = []
+    for key, printed in paper.table2().items():
+        with warnings.catch_warnings():
+            # Every Table 1 build is ill-conditioned; the notebook explains it, the CSV records it.
+            warnings.simplefilter("ignore", IllConditionedWarning)
+            model = build_model(data, printed.p, printed.static)
+        poles = model.poles()
+        matched = match_poles(poles, printed.poles())
+        for i, (lam, ref) in enumerate(zip(poles, matched)):
+            rows.append({
+                "source": source, "model": key, "p": printed.p, "static": printed.static, "order": model.order,
+                "pole": i + 1, "re": lam.real, "im": lam.imag, "stable": model.is_stable(),
+                "printed_re": ref.real, "printed_im": ref.imag,
+                "relative_difference": abs(lam - ref) / abs(ref),
+            })
+    return rows
+
+
+def table2_text(rows=None) -> str:
+    """Table 2's poles, ours beside the printed ones, as a fixed-width text table."""
+    rows = table2_rows() if rows is None else rows
+    source = rows[0]["source"] if rows else "printed Table 1"
+    ours = "ours (from Table 1)" if source == "printed Table 1" else f"ours ({source})"
+    lines = [f"{'model':5} {'pole':>4}  {ours:>22}  {'printed Table 2':>20}  {'rel. diff':>9}  model stable"]
+    for r in rows:
+        ours = format_complex(r["re"], r["im"], 4)
+        printed = format_complex(r["printed_re"], r["printed_im"], 4)
+        lines.append(f"{r['model']:5} {r['pole']:>4}  {ours:>22}  {printed:>20}  {r['relative_difference']:>9.1%}  "
+                     f"{'yes' if r['stable'] else 'NO'}")
+    return "\n".join(lines)
