@@ -58,12 +58,14 @@ def pole_map(models, labels=None, ax=None, spread=None):
     return ax
 
 
-def bode(k, curves, axes=None, db: bool = False, reference=None, title: str | None = None):
+def bode(k, curves, axes=None, db: bool = False, reference=None, title: str | None = None,
+         log_amplitude: bool = False):
     """Amplitude and phase against reduced frequency k (log axis), as in the paper's Figs. 2-6.
 
     curves: list of (label, values) with values (len(k),) complex; reference: optional
-    (label, k_ref, values) drawn as points (the "vortex method").  db=True plots 20 log10 |A|.
-    Returns the two axes (amplitude, phase).
+    (label, k_ref, values) drawn as points (the "vortex method").  db=True plots 20 log10 |A|;
+    log_amplitude=True draws |A| on a log axis (the low-k differences of an amplitude that grows
+    like k^2 stay visible).  Returns the two axes (amplitude, phase).
     """
     import matplotlib.pyplot as plt
 
@@ -83,7 +85,10 @@ def bode(k, curves, axes=None, db: bool = False, reference=None, title: str | No
         label, k_ref, values = reference
         ax_a.semilogx(k_ref, amp(values), "o", mfc="none", color="k", ms=4, label=label)
         ax_p.semilogx(k_ref, np.degrees(np.unwrap(np.angle(values))), "o", mfc="none", color="k", ms=4)
-    ax_a.set_ylabel("amplitude ratio [dB]" if db else "amplitude ratio")
+    if log_amplitude and not db:
+        ax_a.set_yscale("log")
+    ax_a.set_ylabel("amplitude ratio [dB]" if db else
+                    "amplitude ratio (log scale)" if log_amplitude else "amplitude ratio")
     ax_p.set_ylabel("phase [deg]")
     ax_p.set_xlabel("reduced frequency $k = \\omega b / V$")
     ax_a.legend(loc="best", fontsize=8)
@@ -100,7 +105,8 @@ def paper_figure(curves: dict, k, number: int | None = None, axes=None):
         fig, axes = plt.subplots(2, 1, sharex=True, figsize=(6.4, 5.6))
     else:
         fig = axes[0].figure
-    bode(k, curves["curves"], axes=axes, db=curves["db"], reference=curves["reference"])
+    bode(k, curves["curves"], axes=axes, db=curves["db"], reference=curves["reference"],
+         log_amplitude=curves.get("log_amplitude", False))
     title = curves["caption"]
     if curves["excluded"]:
         title += "\n(left out as unstable: " + ", ".join(curves["excluded"]) + ")"

@@ -170,17 +170,19 @@ def band_errors(A_model, A_ref, k, bands=BANDS) -> dict:
 EXAMPLE_GRID = (20, 30)
 
 #: The paper's Figs. 2-6: element (i, j), memory part only or the whole A(k), amplitude in dB or linear.
+#: Figs. 4-6 draw the amplitude on a log axis (the paper's is linear): |A| grows like k^2 to 150-230 at k = 10,
+#: and on a linear axis the low-k differences the paper discusses (k <= 1) would show only in the phase.
 FIGURES = {
     2: dict(element=(0, 0), memory=False, db=True,
             caption="Fig. 2 Bode plot of generalized force of bending mode due to bending mode motion."),
     3: dict(element=(0, 0), memory=True, db=False,
             caption="Fig. 3 Bode plot of memory component in generalized force of bending mode due to bending "
                     "mode motion."),
-    4: dict(element=(0, 1), memory=False, db=False,
+    4: dict(element=(0, 1), memory=False, db=False, log_amplitude=True,
             caption="Fig. 4 Bode plot of generalized force of bending mode due to torsion mode motion."),
-    5: dict(element=(0, 2), memory=False, db=False,
+    5: dict(element=(0, 2), memory=False, db=False, log_amplitude=True,
             caption="Fig. 5 Bode plot of generalized force of bending mode due to control mode motion."),
-    6: dict(element=(1, 1), memory=False, db=False,
+    6: dict(element=(1, 1), memory=False, db=False, log_amplitude=True,
             caption="Fig. 6 Bode plot of generalized force of torsion mode due to torsion mode motion."),
 }
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["convolve_response", "nonmemory_force", "memory_force"]
+__all__ = ["convolve_response", "nonmemory_force", "memory_kernel", "memory_force"]
 
 
 def _uniform(t) -> float:
@@ -48,6 +48,35 @@ def nonmemory_force(A2, A1, A0, q, qd, qdd) -> np.ndarray:
     The three terms are what integrating Eq. (8) by parts leaves outside the integral, Eq. (9)."""
     return (np.asarray(qdd) @ np.asarray(A2).T + np.asarray(qd) @ np.asarray(A1).T
             + np.asarray(q) @ np.asarray(A0).T)
+
+
+def memory_kernel(t, phi_circ, markov=None):
+    """Phi(t) = Phi°'''(t), the memory kernel of Eq. (12), from the sampled response by third differences.
+
+    t (L,) uniform, the sample times of phi_circ (L, m, m) (for `vlm.time_response`, (l - 1/2) dt).
+    Returns (tk, Phi): each central difference of four samples, (y3 - 3 y2 + 3 y1 - y0) / dt^3, sits
+    at the samples' centre, tk = t[:-3] + 3 dt / 2; it is exact for a cubic, second order in dt.
+    With `markov` (the Markov parameters Phi^(n)(0+), n = 0 .. n_markov - 1), the lags from 0 up to
+    tk[0] on the same grid are filled with their Taylor series, so that tk = 0, dt, 2 dt, ... as
+    `memory_force` needs (the lattice's grid gives tk[0] = 2 dt: two lags filled).
+    """
+    dt = _uniform(t)
+    t = np.asarray(t, dtype=float)
+    y = np.asarray(phi_circ, dtype=float)
+    if y.ndim != 3 or y.shape[0] != t.size or t.size < 4:
+        raise ValueError(f"phi_circ must be (L, m, m) with L = len(t) >= 4; got {y.shape} for {t.size} times")
+    tk = t[:-3] + 1.5 * dt
+    Phi = (y[3:] - 3 * y[2:-1] + 3 * y[1:-2] - y[:-3]) / dt**3
+    if markov is None:
+        return tk, Phi
+    markov = np.asarray(markov, dtype=float)
+    n0 = tk[0] / dt
+    if abs(n0 - round(n0)) > 1e-9:
+        raise ValueError(f"the kernel's first lag {tk[0]:g} is not a multiple of dt = {dt:g}: no grid from 0")
+    lags = dt * np.arange(int(round(n0)))
+    fact = np.cumprod([1.0] + list(range(1, markov.shape[0])))
+    head = np.einsum("kn,nab->kab", lags[:, None] ** np.arange(markov.shape[0]) / fact, markov)
+    return np.concatenate([lags, tk]), np.concatenate([head, Phi])
 
 
 def memory_force(t, Phi, q) -> np.ndarray:

@@ -134,3 +134,20 @@ def test_finite_state_model_tracks_the_lattice_for_a_flap_pulse():
             fm = aw.simulate(m, ts, Q, Qd, Qdd)[1::2]
             errs[p] = (np.abs(fm - f).max(axis=0) / np.abs(f).max(axis=0)).max()
     assert errs[2] < 0.01 < errs[1] < errs[0]
+
+
+def test_memory_kernel_third_differences_and_taylor_start():
+    """Phi°(t) = exp(-t) M: Phi = -exp(-t) M, Markov parameters (-1)^(n+1) M; second order in dt."""
+    M = np.array([[1.0, 2.0], [0.5, -1.0]])
+    errs = []
+    for dt in (0.1, 0.05):
+        t = dt * (np.arange(1, 81) - 0.5)
+        phi = np.exp(-t)[:, None, None] * M
+        markov = [(-1.0) ** (n + 1) * M for n in range(4)]
+        tk, Phi = aw.timedomain.memory_kernel(t, phi, markov)
+        assert np.allclose(tk, dt * np.arange(tk.size))
+        errs.append(np.abs(Phi + np.exp(-tk)[:, None, None] * M).max())
+    assert errs[1] < errs[0] / 3.5          # second order: the error falls about fourfold
+    assert errs[1] < 1e-3
+    with pytest.raises(ValueError, match="phi_circ"):
+        aw.timedomain.memory_kernel(t[:3], phi[:3])

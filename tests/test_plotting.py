@@ -1,0 +1,65 @@
+"""Every figure the plotting helpers build has labelled axes and a legend without duplicates."""
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+from conftest import quiet_build
+
+import aeroworkbook as aw
+from aeroworkbook import reproduce as rep
+
+
+def assert_labelled(fig):
+    axes = fig.get_axes()
+    assert axes, "the figure has no axes"
+    for ax in axes:
+        assert ax.get_ylabel().strip(), f"an axis without a y-label: {ax.get_title()!r}"
+        siblings = ax.get_shared_x_axes().get_siblings(ax)
+        assert any(a.get_xlabel().strip() for a in siblings), f"an axis without an x-label: {ax.get_title()!r}"
+        legend = ax.get_legend()
+        if legend is not None:
+            texts = [t.get_text() for t in legend.get_texts()]
+            assert len(texts) == len(set(texts)), f"duplicate legend entries: {texts}"
+
+
+@pytest.fixture
+def models(table1):
+    return [quiet_build(table1, 1), quiet_build(table1, 1, True), quiet_build(table1, 2)]
+
+
+def test_pole_map(models):
+    fig, ax = plt.subplots()
+    aw.plotting.pole_map(models, ax=ax)
+    assert_labelled(fig)
+    plt.close(fig)
+
+
+def test_pole_map_with_printed_triplets_and_spread(table1, models):
+    spread = aw.rounding.pole_spread(table1, 1, False, n_samples=20, seed=0)
+    fig, ax = plt.subplots()
+    aw.plotting.pole_map([models[0], aw.paper.table2()["2a"]], ax=ax, spread=spread)
+    assert_labelled(fig)
+    plt.close(fig)
+
+
+@pytest.mark.parametrize("kw", [{}, {"db": True}, {"log_amplitude": True}])
+def test_bode(models, kw):
+    k = np.logspace(-2, 1, 20)
+    axes = aw.plotting.bode(k, [(m.name, m.frequency_response(k)[:, 0, 1]) for m in models],
+                            reference=("reference", k, models[-1].frequency_response(k)[:, 0, 1]), **kw)
+    assert_labelled(axes[0].figure)
+    assert (axes[0].get_yscale() == "log") == bool(kw.get("log_amplitude"))
+    plt.close(axes[0].figure)
+
+
+@pytest.mark.parametrize("number", sorted(rep.FIGURES))
+def test_paper_figures(table1, number):
+    models = {"0th order": quiet_build(table1, 0), "3rd order": quiet_build(table1, 1),
+              "3rd order, static condition": quiet_build(table1, 1, True)}
+    k = np.logspace(-2, 1, 20)
+    A_ref = quiet_build(table1, 2).frequency_response(k)          # any smooth reference will do here
+    curves = rep.figure_curves(number, models, table1, k, None, k, A_ref)
+    fig = aw.plotting.paper_figure(curves, k)
+    assert_labelled(fig)
+    assert "3rd order, static condition" in fig.get_axes()[0].get_title(loc="left")    # left out, and said so
+    plt.close(fig)
