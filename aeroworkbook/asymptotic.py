@@ -1,0 +1,232 @@
+"""Markov parameters from a tabulated A(k): the paper's other route, by the asymptotic series (23).
+
+The paper (p. 1, "Aerodynamic data"): the data "can be calculated by two possible ways. One way
+is to estimate the asymptotic series of frequency response from the aerodynamic matrices of high
+frequencies"; it took the other (the time response, `aeroworkbook.vlm.aero_data`) because no
+program of 1983 was accurate enough at high k.  This module takes the first.
+
+The series, Eq. (23), with z = 1/(jk):
+
+    A(k) ~ -k^2 A2 + jk A1 + A0 + Phi(0)/(jk) + Phi'(0+)/(jk)^2 + ...
+    z^2 A = c_0 + c_1 z + c_2 z^2 + ...,   c = (A2, A1, A0, Phi(0), Phi'(0+), Phi''(0+), ...),
+
+so (jk)^-2 A(k) is a power series in 1/(jk) whose coefficients are the derivatives at t = 0+ of
+the response Phi°(t) to q = t^2/2 (Eq. 12): the frequency route and the time route estimate the
+same numbers.  With u = 1/k^2 the real and imaginary parts separate into two power series in u,
+
+    R(u) = -Re A(k) / k^2 = A2 - A0 u + Phi'(0+) u^2 - Phi'''(0+) u^3 + ...   (c_0, -c_2, c_4, ...)
+    I(u) =  Im A(k) / k   = A1 - Phi(0) u + Phi''(0+) u^2 - ...                (c_1, -c_3, c_5, ...)
+
+and the high-frequency part k >= k_lo of the table is the interval 0 < u <= 1/k_lo^2, with the
+wanted coefficients at its end u = 0 (k = infinity).  The estimate mirrors the time route's:
+
+* Each fit is a weighted least-squares Chebyshev series in u on [0, 1/k_lo^2] (stable at any
+  degree), of R and I separately, all m x m entries at once; the Taylor coefficients at u = 0 are
+  its derivatives there.  Weights make it a fit in relative error: each equation is divided by
+  max_ij |A_ij(k)| / k^2 (for R) or / k (for I), as a code's output is accurate to a relative
+  precision at every k.
+* Windows k_lo = 3, 5, 8 (in the paper's normalisation, k = omega b / V), each with the degrees
+  D = n + 6 and n + 8, where n is the number of coefficients wanted from that part: six fits,
+  each with at least D + 4 points of the table in its window (fewer points lower D, down to n).
+  The estimate is the median of the fits, half their range the error estimate.  Why these: the
+  series in u converges only for k above the magnitude of the aerodynamic poles (up to 4.9 for
+  the p = 2 model of Table 1), so k_lo cannot be small; and the higher k_lo, the smaller the
+  memory terms against k^2 A2, which the fit must resolve (Phi'''(0+) / k^4 is 1e-5 of k^2 A2 at
+  k = 5), so k_lo cannot be large either.  Other choices: `windows`, `degree_offsets`.
+* What it achieves on exact data is measured in tests/test_asymptotic.py and stated there.
+* A table with relative errors of 1e-6 supports no fourth Markov parameter: the fits disagree by
+  more than max_error.  That is the paper's reason for the time route, and `fit` says so.
+* A(0), the steady force of Eq. (26), if the table holds k = 0 (or passed as `steady`), gives
+  -int Phi dt = A0 - A(0) for the static condition (28).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.polynomial import chebyshev as cheb
+
+from .aerodata import AeroData
+from .gaf import GAFTable
+
+__all__ = ["fit", "AsymptoticFit", "WINDOWS", "DEGREE_OFFSETS", "taylor_at_zero"]
+
+#: Lower ends k_lo of the high-frequency windows k >= k_lo (reduced frequency omega b / V).
+WINDOWS = (3.0, 5.0, 8.0)
+#: The fits' degrees: D = n + offset for the n coefficients wanted from each of R(u) and I(u).
+DEGREE_OFFSETS = (6, 8)
+
+
+def taylor_at_zero(u, y, n: int, degree: int, u_max: float, weights=None) -> np.ndarray:
+    """Taylor coefficients y_i at u = 0, i < n, of a weighted least-squares Chebyshev series of the
+    given degree on [0, u_max] fitted to samples y (len(u), ...).  Returns (n, ...)."""
+    u = np.asarray(u, dtype=float)
+    y = np.asarray(y, dtype=float)
+    flat = y.reshape(u.size, -1)
+    x = 2.0 * u / u_max - 1.0
+    c = cheb.chebfit(x, flat, degree, w=weights)
+    out = []
+    for d in range(n):
+        cd = cheb.chebder(c, d) if d else c
+        out.append(cheb.chebval(-1.0, cd) * (2.0 / u_max) ** d / math.factorial(d))
+    return np.array(out).reshape((n, *y.shape[1:]))
+
+
+def _names(n_markov: int) -> list:
+    return ["A2", "A1", "A0"] + [f"Phi^({n})(0+)" for n in range(n_markov)]
+
+
+@dataclass(frozen=True)
+class AsymptoticFit:
+    """The frequency route's result: AeroData and what the fits say about their accuracy.
+
+    data : AeroData (A2, A1, A0, Markov parameters, -int Phi if A(0) was known)
+    error : dict name -> (m, m) array, half the range of the fits per entry ('A2', ..., 'Phi^(n)(0+)')
+    relative_error : dict name -> float, the largest error of that matrix over its largest entry
+    fits : tuple of (k_lo, points, degree of R, degree of I), the fits the median is taken over
+    table : the GAFTable fitted
+    """
+
+    data: AeroData
+    error: dict
+    relative_error: dict
+    fits: tuple
+    table: GAFTable = field(repr=False)
+
+    def series_misfit(self, k=None) -> np.ndarray:
+        """max_ij |A(k) - series(k)| / max_ij |A(k)| at the table's k > 0 (or at given table k):
+        how well the truncated series (23) with the fitted coefficients reproduces the table."""
+        t = self.table
+        sel = t.k > 0 if k is None else np.isin(t.k, np.asarray(k, dtype=float))
+        series = self.data.asymptotic_series(t.k[sel])
+        A = t.A[sel]
+        return np.abs(A - series).max(axis=(1, 2)) / np.abs(A).max(axis=(1, 2))
+
+
+def _as_table(table, A) -> GAFTable:
+    if isinstance(table, GAFTable):
+        if A is not None:
+            raise TypeError("pass either a GAFTable or (k, A), not both")
+        return table
+    if A is None:
+        raise TypeError(f"fit needs a GAFTable, or k and A; got {type(table).__name__} and no A")
+    return GAFTable(table, A)
+
+
+def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE_OFFSETS,
+        max_error: float = 0.1, steady=None, mode_names=None) -> AsymptoticFit:
+    """A2, A1, A0 and Phi^(n)(0+), n < n_markov, from the high-frequency part of a tabulated A(k).
+
+    Parameters
+    ----------
+    table : GAFTable, or k (K,) with A (K, m, m) complex given as the second argument
+    n_markov : int
+        Markov parameters wanted (2p for a model of degree p, Eq. 17).
+    windows : sequence of float
+        Lower ends k_lo of the windows k >= k_lo fitted (default `WINDOWS`).
+    degree_offsets : sequence of int
+        Degrees D = n + offset of the Chebyshev fits in u = 1/k^2 (default `DEGREE_OFFSETS`).
+    max_error : float
+        ValueError if the estimated error of a Markov parameter, relative to its largest entry,
+        exceeds this: the table does not support that many (extend it to higher k, or ask for fewer).
+    steady : (m, m) array, optional
+        A(0), the steady force of Eq. (26); by default the table's k = 0 row when it has one.
+        Gives -int Phi dt = A0 - A(0) (Eq. 28).
+
+    Returns an `AsymptoticFit`; its `data` is the AeroData for `build_model`.
+    """
+    table = _as_table(table, A)
+    if mode_names is not None:
+        table = GAFTable(table.k, table.A, tuple(mode_names), table.reference_length, dict(table.provenance))
+    if isinstance(n_markov, bool) or not isinstance(n_markov, (int, np.integer)) or n_markov < 1:
+        raise ValueError(f"n_markov must be an integer >= 1; got {n_markov!r}")
+    n_markov = int(n_markov)
+    windows = _positive_floats("windows", windows)
+    offsets = [int(d) for d in np.atleast_1d(degree_offsets)]
+    if not offsets or min(offsets) < 1:
+        raise ValueError(f"degree_offsets must be integers >= 1; got {degree_offsets!r}")
+    if not (np.isfinite(max_error) and max_error > 0):
+        raise ValueError(f"max_error must be a positive number; got {max_error!r}")
+    m = table.m
+    n_c = n_markov + 3                                      # c_0 .. c_{n_markov + 2}
+    need = {"R": (n_c + 1) // 2, "I": n_c // 2}             # even-indexed c in R, odd-indexed in I
+
+    estimates, fits = [], []
+    for k_lo in windows:
+        sel = table.k >= k_lo
+        npts = int(sel.sum())
+        k = table.k[sel]
+        Ak = table.A[sel]
+        u = 1.0 / k**2
+        size = np.abs(Ak).max(axis=(1, 2))
+        if np.any(size == 0):
+            raise ValueError(f"A(k) is the zero matrix at k = {k[np.argmax(size == 0)]:g}: nothing to fit")
+        R = -Ak.real / k[:, None, None] ** 2
+        I = Ak.imag / k[:, None, None]
+        for off in offsets:
+            DR = min(need["R"] - 1 + off, npts - 4)
+            DI = min(need["I"] - 1 + off, npts - 4)
+            if DR < need["R"] or DI < need["I"] or (k_lo, DR, DI) in [(f[0], f[2], f[3]) for f in fits]:
+                continue
+            cR = taylor_at_zero(u, R, need["R"], DR, 1.0 / k_lo**2, weights=k**2 / size)
+            cI = taylor_at_zero(u, I, need["I"], DI, 1.0 / k_lo**2, weights=k / size)
+            c = np.empty((n_c, m, m))
+            sign_R = (-1.0) ** np.arange(need["R"])
+            sign_I = (-1.0) ** np.arange(need["I"])
+            c[0::2] = sign_R[:, None, None] * cR
+            c[1::2] = sign_I[:, None, None] * cI
+            estimates.append(c)
+            fits.append((float(k_lo), npts, DR, DI))
+    if len(estimates) < 2:
+        counts = ", ".join(f"{int(np.sum(table.k >= w))} with k >= {w:g}" for w in windows)
+        raise ValueError(
+            f"the table has too few high-frequency points to fit the asymptotic series (23) for "
+            f"{n_markov} Markov parameters: {counts} (k up to {table.k[-1]:g}); each fit needs at least "
+            f"{need['R'] + 4} points in its window and two fits are needed. Tabulate A(k) to higher k "
+            f"(k = {2 * max(windows):g} or more), or ask for fewer Markov parameters")
+    stack = np.stack(estimates)
+    est = np.median(stack, axis=0)
+    err = 0.5 * (stack.max(axis=0) - stack.min(axis=0))
+    names = _names(n_markov)
+    scale = np.abs(est).reshape(n_c, -1).max(axis=1)
+    rel = err.reshape(n_c, -1).max(axis=1) / np.where(scale > 0, scale, 1.0)
+    bad = [(nm, e) for nm, e in zip(names[3:], rel[3:]) if e > max_error]
+    if bad:
+        worst = ", ".join(f"{nm} ~{e:.0%}" for nm, e in bad)
+        supported = int(np.sum(np.cumprod(rel[3:] <= max_error)))
+        raise ValueError(
+            f"the table (k up to {table.k[-1]:g}) does not support {n_markov} Markov parameters: the "
+            f"fits disagree by {worst}, above max_error = {max_error:g}. It supports {supported}; "
+            "tabulate A(k) to higher k, or ask for fewer")
+
+    A2, A1, A0 = est[0], est[1], est[2]
+    if steady is None:
+        steady = table.steady()
+        if steady is not None and np.abs(table.A[0].imag).max() > 1e-6 * max(np.abs(table.A[0]).max(), 1e-300):
+            raise ValueError(f"A(0) of the table is not real (max |Im A(0)| = {np.abs(table.A[0].imag).max():.3g}):"
+                             " a steady force is real; check the table's k = 0 row")
+    if steady is not None:
+        steady = np.asarray(steady, dtype=float)
+        if steady.shape != (m, m) or not np.all(np.isfinite(steady)):
+            raise ValueError(f"steady must be a finite {m} x {m} matrix A(0); got shape {steady.shape}")
+    code = table.provenance.get("code") or table.provenance.get("source") or "tabulated A(k)"
+    data = AeroData(
+        A2=A2, A1=A1, A0=A0, markov=est[3:], minus_int_phi=None if steady is None else A0 - steady,
+        mode_names=table.mode_names, source=f"asymptotic series (23) fitted to {code}",
+        precision=float(min(max(rel[3:].max(), np.finfo(float).eps), 0.5)),
+        meta={"k_max": float(table.k[-1]), "windows": list(windows)},
+    )
+    return AsymptoticFit(data=data, error=dict(zip(names, err)), relative_error=dict(zip(names, rel.tolist())),
+                         fits=tuple(fits), table=table)
+
+
+def _positive_floats(name, values) -> tuple:
+    try:
+        arr = np.atleast_1d(np.asarray(values, dtype=float))
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a sequence of numbers; got {values!r}") from None
+    if arr.ndim != 1 or arr.size == 0 or not np.all(np.isfinite(arr)) or np.any(arr <= 0):
+        raise ValueError(f"{name} must be positive reduced frequencies; got {values!r}")
+    return tuple(float(v) for v in arr)

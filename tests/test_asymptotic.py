@@ -1,0 +1,170 @@
+"""The frequency route: Markov parameters from the asymptotic series (23) of a tabulated A(k)."""
+
+import numpy as np
+import pytest
+from conftest import quiet_build
+
+from aeroworkbook import asymptotic, theodorsen
+from aeroworkbook.gaf import GAFTable
+from aeroworkbook.model import FiniteStateModel
+
+
+def rel(a, b):
+    return np.abs(np.asarray(a) - b).max() / np.abs(b).max()
+
+
+def coefficients(data, n=4):
+    return [data.A2, data.A1, data.A0] + [data.markov[i] for i in range(n)]
+
+
+@pytest.fixture(scope="module")
+def slow_model(table1):
+    """A known finite-state model (m = 3, N = 6) with poles 0.2 < |lambda| < 1 and Table 1's A2, A1, A0."""
+    rng = np.random.default_rng(1)
+    n, m = 6, 3
+    F = np.diag(-rng.uniform(0.1, 1.0, n))
+    F[0, 1], F[1, 0], F[1, 1] = 0.4, -0.4, F[0, 0]                    # one complex pair
+    T = rng.normal(size=(n, n)) + 3 * np.eye(n)
+    F = np.linalg.solve(T, F @ T)
+    model = FiniteStateModel(A2=table1.A2, A1=table1.A1, A0=table1.A0, F=F, G=rng.normal(size=(n, m)),
+                             H=rng.normal(size=(m, n)), p=2, static=False, mode_names=table1.mode_names,
+                             source="synthetic")
+    assert np.all(np.abs(model.poles()) < 1) and model.is_stable()
+    return model
+
+
+def model_coefficients(model, n=4):
+    return [model.A2, model.A1, model.A0] + [model.markov(i) for i in range(n)]
+
+
+def test_exact_recovery_from_a_finite_state_model(slow_model):
+    # Exact (double precision) A_model(k) of Eq. (24), k = 0 .. 50.  Every coefficient that the
+    # series (23) carries at a level of at least 1e-3 of |A(k)| at k = 3 comes back within 1e-8;
+    # Phi'''(0+), 1e-4 of |A|, within 1e-6: the table's round-off amplified by the fit's
+    # derivative at u = 0.  The error estimate covers the true error.
+    k = np.linspace(0.0, 50.0, 401)
+    r = asymptotic.fit(k, slow_model.frequency_response(k), n_markov=4)
+    est, exact = coefficients(r.data), model_coefficients(slow_model)
+    errors = [rel(a, b) for a, b in zip(est, exact)]
+    assert max(errors[:6]) < 1e-8, errors
+    assert errors[6] < 1e-6, errors
+    for name, e in zip(r.relative_error, errors):
+        assert e <= max(r.relative_error[name], 1e-13), (name, e, r.relative_error[name])
+    # k = 0 is in the table: -int Phi = A0 - A(0) = -H F^-1 G ... up to the fitted A0.
+    assert r.data.has_static
+    assert rel(r.data.minus_int_phi, slow_model.A0 - slow_model.steady()) < 1e-8
+
+
+def test_recovered_model_matches_the_original(slow_model):
+    # The p = 2 model built from the recovered data is the original one, up to the error of the
+    # fourth Markov parameter (1e-7) times cond(S0) (3.6e4 with these matrices): poles within
+    # 3e-3, A(k) within 1e-4.
+    k = np.linspace(0.0, 50.0, 401)
+    r = asymptotic.fit(k, slow_model.frequency_response(k), n_markov=4)
+    rebuilt = quiet_build(r.data, p=2)
+    assert np.abs(np.sort_complex(rebuilt.poles()) - np.sort_complex(slow_model.poles())).max() < 3e-3
+    kk = np.array([0.0, 0.05, 0.3, 1.0, 3.0])
+    assert rel(rebuilt.frequency_response(kk), slow_model.frequency_response(kk)) < 1e-4
+
+
+def test_theodorsen_lift_deficiency():
+    # C(k) exactly (Hankel functions), k = 0 .. 50: its series coefficients are known exactly
+    # (1/2; 1/8, -1/16, 7/128, -19/256, ...; theodorsen.series_coefficients).  Measured with the
+    # default windows: A0 to 7e-12, Phi(0) 1.4e-9, Phi'(0+) 7e-8, Phi''(0+) 3e-6, Phi'''(0+) 3e-5.
+    # C(k)'s series is asymptotic, not convergent (its coefficients grow like n! 0.44^n), so
+    # tolerances are a few times these, and the error estimate must cover the true error.
+    k = np.linspace(0.0, 50.0, 401)
+    exact = theodorsen.lift_deficiency_data(4)
+    r = asymptotic.fit(k, theodorsen.C(k)[:, None, None], n_markov=4, mode_names=("C(k)",))
+    est = coefficients(r.data)
+    assert abs(est[0]).max() < 1e-9 and abs(est[1]).max() < 1e-9              # A2 = A1 = 0
+    errors = [rel(a, b) for a, b in zip(est[2:], coefficients(exact)[2:])]
+    assert errors[0] < 3e-9 and errors[1] < 1e-8 and errors[2] < 5e-7
+    assert errors[3] < 2e-5 and errors[4] < 2e-4, errors
+    for name, e in zip(list(r.relative_error)[2:], errors):
+        assert e <= r.relative_error[name], (name, e, r.relative_error[name])
+    # C(0) = 1: -int Phi = 1/2 - 1 = -1/2 (lift_deficiency_data's static value).
+    assert r.data.minus_int_phi[0, 0] == pytest.approx(-0.5, abs=1e-9)
+
+
+def test_flat_plate_airfoil_heave_and_pitch():
+    # The 2-D flat plate in heave and pitch about mid-chord (Theodorsen), m = 2: all entries.
+    k = np.linspace(0.0, 50.0, 401)
+    exact = theodorsen.airfoil_aero_data(0.0, n_markov=4)
+    r = asymptotic.fit(k, theodorsen.airfoil_A(k, 0.0), n_markov=4)
+    errors = [rel(a, b) for a, b in zip(coefficients(r.data), coefficients(exact))]
+    assert max(errors[:4]) < 1e-7 and errors[4] < 1e-5 and errors[6] < 1e-3, errors
+    assert rel(r.data.minus_int_phi, exact.minus_int_phi) < 1e-7
+
+
+def test_short_table_reports_its_limit(slow_model):
+    # A table to k = 10 still resolves Phi(0) but not four Markov parameters at a tight max_error.
+    k = np.linspace(0.0, 10.0, 101)
+    A = slow_model.frequency_response(k)
+    with pytest.raises(ValueError, match="does not support 4 Markov parameters"):
+        asymptotic.fit(k, A, n_markov=4, max_error=1e-7)
+
+
+def test_noisy_table_is_refused(table1):
+    # Relative noise of 1e-6 (a good doublet lattice code) leaves four Markov parameters undetermined.
+    model = quiet_build(table1, 2)
+    k = np.linspace(0.0, 50.0, 401)
+    rng = np.random.default_rng(0)
+    A = model.frequency_response(k)
+    A = A * (1 + 1e-6 * (rng.normal(size=A.shape) + 1j * rng.normal(size=A.shape)))
+    with pytest.raises(ValueError, match="supports [0-3]; tabulate A"):
+        asymptotic.fit(k, A, n_markov=4)
+
+
+def test_series_misfit_small_at_high_k(slow_model):
+    k = np.linspace(0.0, 50.0, 401)
+    r = asymptotic.fit(k, slow_model.frequency_response(k), n_markov=4)
+    misfit = r.series_misfit()
+    # The truncated series misses Phi^(4)(0+) / (jk)^5: 3e-8 of |A| at k = 10, 4e-13 at k = 50.
+    assert misfit[r.table.k[1:] >= 10].max() < 1e-7 and misfit[-1] < 1e-11
+    assert misfit[0] > 1e-3               # at k = 0.125 the truncated series is no approximation
+
+
+@pytest.mark.parametrize(
+    "k, A, match",
+    [
+        ([0.0, 2.0, 1.0], np.ones((3, 1, 1)), "must be increasing"),
+        ([0.0, 1.0, 1.0], np.ones((3, 1, 1)), "duplicate"),
+        ([0.0, np.nan, 1.0], np.ones((3, 1, 1)), "finite"),
+        ([-1.0, 0.0, 1.0], np.ones((3, 1, 1)), ">= 0"),
+        ([[0.0, 1.0]], np.ones((2, 1, 1)), "1-D"),
+        ([0.0, 1.0], np.ones((2, 2, 3)), r"shape \(len\(k\), m, m\)"),
+        ([0.0, 1.0], np.ones((3, 2, 2)), r"shape \(len\(k\), m, m\)"),
+        ([0.0, 1.0], np.array([[[1.0]], [[np.nan]]]), "non-finite entry"),
+    ],
+)
+def test_bad_tables(k, A, match):
+    with pytest.raises(ValueError, match=match):
+        asymptotic.fit(k, A)
+
+
+def test_bad_arguments(slow_model):
+    k = np.linspace(0.0, 50.0, 201)
+    A = slow_model.frequency_response(k)
+    with pytest.raises(TypeError, match="mode_names"):
+        GAFTable(k, A, mode_names="bending")
+    with pytest.raises(TypeError, match="A must be a numeric array"):
+        GAFTable(k, "abc")
+    with pytest.raises(TypeError, match="GAFTable, or k and A"):
+        asymptotic.fit(k)
+    with pytest.raises(ValueError, match="n_markov"):
+        asymptotic.fit(k, A, n_markov=0)
+    with pytest.raises(ValueError, match="windows"):
+        asymptotic.fit(k, A, windows=(-1.0,))
+    with pytest.raises(ValueError, match="steady"):
+        asymptotic.fit(k, A, steady=np.ones((2, 2)))
+    imag0 = A.copy()
+    imag0[0] += 0.1j
+    with pytest.raises(ValueError, match="A\\(0\\) of the table is not real"):
+        asymptotic.fit(k, imag0)
+
+
+def test_too_few_high_frequency_points(slow_model):
+    k = np.concatenate([np.linspace(0.0, 2.9, 30), [3.5, 4.0, 6.0, 9.0]])
+    with pytest.raises(ValueError, match="too few high-frequency points"):
+        asymptotic.fit(k, slow_model.frequency_response(k))
