@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import realization as _r
+from . import validation as _v
 from .aerodata import AeroData, _reduced_frequencies, asymptotic_series, nonmemory_response
 
 __all__ = ["FiniteStateModel", "build_model", "simulate"]
@@ -70,55 +71,77 @@ class FiniteStateModel:
 
     def markov(self, n: int) -> np.ndarray:
         """The model's n-th Markov parameter H F^n G (Eq. 17); n = -1 gives H F^-1 G (Eq. 28)."""
+        n = _v.integer("n", n)
         if self.order == 0:
             return np.zeros((self.m, self.m))
         if n >= 0:
             return self.H @ np.linalg.matrix_power(self.F, n) @ self.G
-        return self.H @ np.linalg.matrix_power(np.linalg.inv(self.F), -n) @ self.G
+        if np.linalg.matrix_rank(self.F) < self.order:
+            raise ValueError(f"F is singular (a pole at s = 0): H F^{n} G does not exist")
+        X = self.G
+        for _ in range(-n):
+            X = np.linalg.solve(self.F, X)
+        return self.H @ X
+
+    def _times(self, t) -> np.ndarray:
+        return _v.real_vector("t", t)
+
+    def _augmented_exp(self, t, blocks: int) -> np.ndarray:
+        """H times the top-right block of expm(M t) with M the augmented matrix below: (len(t), m, m).
+
+        blocks = 1: M = [[F, G], [0, 0]] gives the top-right block int_0^t exp(F s) ds G.
+        blocks = 3: M = [[F, G, 0, 0], [0, 0, I, 0], [0, 0, 0, I], [0, 0, 0, 0]] appends the chain
+        u = t^2/2, u' = t, u'' = 1, so the top-right block is int_0^t exp(F (t - s)) G s^2/2 ds.
+        The matrix exponential (scipy.linalg.expm) needs no eigenvectors: a defective or nearly
+        defective F (a repeated pole) is computed as accurately as any other.
+        """
+        from scipy.linalg import expm
+
+        N, m = self.order, self.m
+        size = N + blocks * m
+        M = np.zeros((size, size))
+        M[:N, :N] = self.F
+        M[:N, N:N + m] = self.G
+        for b in range(1, blocks):
+            M[N + (b - 1) * m:N + b * m, N + b * m:N + (b + 1) * m] = np.eye(m)
+        E = expm(t[:, None, None] * M[None]) if t.size else np.zeros((0, size, size))
+        return self.H @ E[:, :N, size - m:]
 
     def weighting_pattern(self, t) -> np.ndarray:
-        """H exp(F t) G, the model's memory kernel of Eq. (16), shape (len(t), m, m)."""
-        t = np.atleast_1d(np.asarray(t, dtype=float))
+        """H exp(F t) G, the model's memory kernel of Eq. (16), shape (len(t), m, m).
+
+        By the matrix exponential, not by diagonalising F, so a repeated pole is no problem."""
+        from scipy.linalg import expm
+
+        t = self._times(t)
         if self.order == 0:
             return np.zeros((t.size, self.m, self.m))
-        lam, V = np.linalg.eig(self.F)
-        Hd, Gd = self.H @ V, np.linalg.solve(V, self.G.astype(complex))
-        return np.real(np.einsum("ai,ti,ib->tab", Hd, np.exp(np.outer(t, lam)), Gd))
+        E = expm(t[:, None, None] * self.F[None]) if t.size else np.zeros((0, self.order, self.order))
+        return self.H @ E @ self.G
 
     def memory_step_response(self, t) -> np.ndarray:
         """int_0^t H exp(F tau) G dtau = H F^-1 (exp(F t) - I) G: the memory force after a unit step in q.
 
         As t grows it tends to -H F^-1 G, which the static condition (28) sets to int Phi dt.
+        Computed as a block of one augmented matrix exponential (no F^-1, no eigenvectors).
         """
-        t = np.atleast_1d(np.asarray(t, dtype=float))
+        t = self._times(t)
         if self.order == 0:
             return np.zeros((t.size, self.m, self.m))
-        lam, V = np.linalg.eig(self.F)
-        Hd, Gd = self.H @ V, np.linalg.solve(V, self.G.astype(complex))
-        x = np.outer(t, lam)
-        xs = np.where(np.abs(x) < 1e-8, 1.0, x)
-        e1 = np.where(np.abs(x) < 1e-8, 1.0 + x / 2, np.expm1(xs) / xs)          # (e^x - 1) / x
-        return np.real(np.einsum("ai,ti,ib->tab", Hd, t[:, None] * e1, Gd))
+        return self._augmented_exp(t, 1)
 
     def response_to_t2(self, t) -> np.ndarray:
         """The model's Phi°(t): its force response to q = t^2/2 (Eqs. 7, 10 for the model, t >= 0).
 
-        A2 + A1 t + A0 t^2/2 + int_0^t H exp(F (t - tau)) G tau^2/2 dtau, the last term as
-        t^3 g(lambda t) per pole with g(x) = (e^x - 1 - x - x^2/2) / x^3 (a series for small x).
+        A2 + A1 t + A0 t^2/2 + int_0^t H exp(F (t - tau)) G tau^2/2 dtau, the last term from one
+        augmented matrix exponential (see `_augmented_exp`), exact for any F.
         """
-        t = np.atleast_1d(np.asarray(t, dtype=float))
+        t = self._times(t)
         out = (self.A2[None] + self.A1[None] * t[:, None, None]
                + self.A0[None] * (t**2 / 2)[:, None, None])
         if self.order == 0:
             return out
-        lam, V = np.linalg.eig(self.F)
-        Hd, Gd = self.H @ V, np.linalg.solve(V, self.G.astype(complex))
-        x = np.outer(t, lam)
-        small = np.abs(x) < 0.1
-        xs = np.where(small, 1.0, x)
-        g = np.where(small, 1 / 6 + x / 24 + x**2 / 120 + x**3 / 720,
-                     (np.exp(xs) - 1 - xs - xs**2 / 2) / xs**3)
-        return out + np.real(np.einsum("ai,ti,ib->tab", Hd, (t**3)[:, None] * g, Gd))
+        return out + self._augmented_exp(t, 3)
 
     def memory_response(self, k) -> np.ndarray:
         """H (jk I_N - F)^-1 G, the memory part of Eq. (24), shape (len(k), m, m) complex."""
@@ -126,8 +149,9 @@ class FiniteStateModel:
         if self.order == 0:
             return np.zeros((k.size, self.m, self.m), complex)
         lam, V = np.linalg.eig(self.F)
-        if np.linalg.cond(V) < 1e8:
-            # Modal form: H (jk - F)^-1 G = sum_i h_i g_i^T / (jk - lambda_i), O(N m^2) per frequency.
+        if np.linalg.cond(V) < 1e4:
+            # Modal form: H (jk - F)^-1 G = sum_i h_i g_i^T / (jk - lambda_i), O(N m^2) per frequency;
+            # only where the eigenvectors are well conditioned (the error is about cond(V) eps).
             Hd = self.H @ V
             Gd = np.linalg.solve(V, self.G.astype(complex))
             return np.einsum("ai,ki,ib->kab", Hd, 1.0 / (1j * k[:, None] - lam[None, :]), Gd)

@@ -79,7 +79,7 @@ def markov_sequence(data, p: int, static: bool = False) -> np.ndarray:
     p = check_order(p)
     need = required_markov(p, static)
     if data.n_markov < need:
-        listed = ", ".join(f"Phi^({n})" for n in range(need))
+        listed = ", ".join(f"Phi^({n})" for n in range(need)) if need <= 6 else f"Phi^(0) .. Phi^({need - 1})"
         raise ValueError(
             f"p = {p}{' with the static condition' if static else ''} needs {need} Markov parameters "
             f"({listed}); the data hold {data.n_markov}: use p <= "

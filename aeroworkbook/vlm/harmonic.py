@@ -79,4 +79,4 @@ def harmonic(lattice, modes, k, wake_length: float | None = None, ops: Operators
         return compute()["A"]
     key = {"lattice": lattice.key, "modes": mode_fingerprint(lattice, modes), "rows": rows,
            "k": hashlib.sha256(np.ascontiguousarray(k).tobytes()).hexdigest()}
-    return cached("harmonic", key, compute)["A"]
+    return cached("harmonic", key, compute, {"A": (k.size, len(modes), len(modes))})["A"]

@@ -115,7 +115,9 @@ def aero_data(lattice, modes, n_markov: int = 4, max_error: float = 0.1, windows
 
     key = {"lattice": lattice.key, "modes": mode_fingerprint(lattice, modes), "n_markov": int(n_markov),
            "windows": list(windows)}
-    r = cached("aero_data", key, compute) if cache else compute()
+    m, nd = len(modes), 3 + int(n_markov)
+    shapes = {"t": (steps,), "phi": (steps, m, m), "est": (nd, m, m), "err": (nd, m, m), "steady": (m, m)}
+    r = cached("aero_data", key, compute, shapes) if cache else compute()
     est, err = r["est"], r["err"]
     scale = np.abs(est).reshape(est.shape[0], -1).max(axis=1)
     rel = err.reshape(est.shape[0], -1).max(axis=1) / np.where(scale > 0, scale, 1.0)
