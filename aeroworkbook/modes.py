@@ -1,4 +1,5 @@
-"""Mode shapes Z_a_i(x, y) and their slopes dZ/dx, Eq. (1); the example's three modes, Eq. (30).
+"""Mode shapes Z_a_i(x, y) and their slopes dZ/dx, Eq. (1); the example's three modes, Eq. (30);
+modes tabulated at structural points (`tabulated`).
 
 A `Mode` is a pair of callables, so users can bring their own shapes. Coordinates are the paper's:
 x from -1 (leading edge) to +1 (trailing edge), y from 0 (the wall) to the tip, lengths by the
@@ -13,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["Mode", "paper_modes", "bending", "torsion", "control", "heave", "pitch", "generalized_mass",
-           "deflection", "downwash", "generalized_forces"]
+           "deflection", "downwash", "generalized_forces", "tabulated", "MAX_TABULATED_POINTS"]
 
 
 @dataclass(frozen=True)
@@ -131,3 +132,128 @@ def generalized_forces(modes, delta_cp, x, y, area) -> np.ndarray:
     """
     dcp = np.asarray(delta_cp, dtype=float)
     return np.array([np.sum(dcp * mode.evaluate(x, y)[0] * area) for mode in modes])
+
+
+#: Largest structural grid `tabulated` accepts: its spline solves a dense (n + 3) or (2n + 3) system.
+MAX_TABULATED_POINTS = 2000
+
+
+def _points(name, value, n=None) -> np.ndarray:
+    if value is None or isinstance(value, (str, bytes)):
+        raise TypeError(f"{name} must be an array of numbers; got {value!r}")
+    try:
+        a = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be an array of numbers; got {type(value).__name__}") from None
+    if a.ndim != 1 or (n is not None and a.size != n):
+        want = f"one value per point ({n})" if n is not None else "a 1-D array"
+        raise ValueError(f"{name} must be {want}; got shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        i = int(np.argmax(~np.isfinite(a)))
+        raise ValueError(f"{name} must be finite; {name}[{i}] = {a[i]}")
+    return a
+
+
+class _PolyharmonicSpline:
+    """The cubic polyharmonic spline s(p) = sum_i a_i |p - p_i|^3 + (d_0 + d_1 x + d_2 y), which
+    interpolates values (and, given, x-slopes: Hermite interpolation with the kernel's x-derivatives)
+    at scattered points and has the smallest bending-type energy among such interpolants.  It
+    reproduces linear functions exactly, is twice continuously differentiable, and its dZ/dx is
+    exact (analytic derivative of the kernel)."""
+
+    def __init__(self, P, values, slopes=None):
+        from scipy import linalg
+
+        self.P = P
+        self.hermite = slopes is not None
+        d = P[:, None, :] - P[None, :, :]
+        r = np.hypot(d[..., 0], d[..., 1])
+        n = P.shape[0]
+        poly = np.column_stack([np.ones(n), P[:, 0], P[:, 1]])
+        if self.hermite:
+            K = r**3
+            Kq = -3 * r * d[..., 0]                                # d/dq_x |p - q|^3 at (p_j, q_i)
+            Kpq = -3 * (r + np.divide(d[..., 0] ** 2, r, out=np.zeros_like(r), where=r > 0))
+            polyx = np.tile([0.0, 1.0, 0.0], (n, 1))
+            M = np.block([[K, Kq, poly], [-Kq, Kpq, polyx], [poly.T, polyx.T, np.zeros((3, 3))]])
+            rhs = np.concatenate([values, slopes, np.zeros(3)])
+        else:
+            M = np.block([[r**3, poly], [poly.T, np.zeros((3, 3))]])
+            rhs = np.concatenate([values, np.zeros(3)])
+        try:
+            sol = linalg.solve(M, rhs, assume_a="sym")
+        except (linalg.LinAlgError, ValueError) as exc:
+            raise ValueError(f"the structural points do not determine a spline ({exc}): are they all on one "
+                             "line, or repeated?") from None
+        if not np.all(np.isfinite(sol)) or np.linalg.cond(M) > 1e14:
+            raise ValueError("the structural points do not determine a spline: are they all on one line, "
+                             "or (nearly) repeated?")
+        self.a = sol[:n]
+        self.b = sol[n:2 * n] if self.hermite else None
+        self.poly = sol[-3:]
+
+    def __call__(self, x, y, dx: bool = False):
+        x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+        px, py = x.reshape(-1, 1), y.reshape(-1, 1)
+        ddx = px - self.P[None, :, 0]
+        r = np.hypot(ddx, py - self.P[None, :, 1])
+        if not dx:
+            out = (r**3) @ self.a + self.poly[0] + self.poly[1] * px[:, 0] + self.poly[2] * py[:, 0]
+            if self.hermite:
+                out = out + (-3 * r * ddx) @ self.b
+        else:
+            out = (3 * r * ddx) @ self.a + self.poly[1]
+            if self.hermite:
+                cross = -3 * (r + np.divide(ddx**2, r, out=np.zeros_like(r), where=r > 0))
+                out = out + cross @ self.b
+        return out.reshape(x.shape)
+
+
+def tabulated(name: str, x, y, Z, dZdx=None, region=None) -> Mode:
+    """A Mode from a mode shape tabulated at scattered structural points, as a finite-element model
+    gives it: values Z at (x, y) and, optionally, the slopes dZ/dx there (the FE rotations).
+
+    Z(x, y) between the points is the cubic polyharmonic spline through them (Hermite, through the
+    slopes too, when dZdx is given), and dZ/dx its exact x-derivative, as the downwash of Eq. (6)
+    needs.  Coordinates are the paper's (lengths by the semichord).  A control surface or any mode
+    that is zero on part of the wing: `region` is (x_min, x_max, y_min, y_max) or a callable
+    inside(x, y) -> bool; Z and dZ/dx are zero outside it, and the points should lie inside it.
+    Points outside the structural grid's extent are extrapolated (the spline grows there): give
+    points up to the wing's edges.  At most `MAX_TABULATED_POINTS` points.
+    """
+    if not isinstance(name, str):
+        raise TypeError(f"name must be a str; got {type(name).__name__}")
+    x = _points("x", x)
+    n = x.size
+    if n < 3:
+        raise ValueError(f"a tabulated mode needs at least 3 points (not on one line); got {n}")
+    if n > MAX_TABULATED_POINTS:
+        raise ValueError(f"a tabulated mode takes at most {MAX_TABULATED_POINTS} points (its spline is dense); "
+                         f"got {n}: thin the structural grid")
+    y = _points("y", y, n)
+    Z = _points("Z", Z, n)
+    slopes = None if dZdx is None else _points("dZdx", dZdx, n)
+    P = np.column_stack([x, y])
+    if len(np.unique(P, axis=0)) < n:
+        raise ValueError("the structural points must be distinct; some (x, y) appear twice")
+    spline = _PolyharmonicSpline(P, Z, slopes)
+
+    if region is None:
+        def inside(xx, yy):
+            return np.ones(np.broadcast(xx, yy).shape, bool)
+    elif callable(region):
+        inside = region
+    else:
+        try:
+            x0, x1, y0, y1 = (float(v) for v in region)
+        except (TypeError, ValueError):
+            raise ValueError(f"region must be (x_min, x_max, y_min, y_max) or a callable; got {region!r}") from None
+        if not (x0 < x1 and y0 < y1):
+            raise ValueError(f"region must have x_min < x_max and y_min < y_max; got {region!r}")
+
+        def inside(xx, yy):
+            xx, yy = np.asarray(xx, dtype=float), np.asarray(yy, dtype=float)
+            return (xx >= x0) & (xx <= x1) & (yy >= y0) & (yy <= y1)
+
+    return Mode(name, lambda xx, yy: np.where(inside(xx, yy), spline(xx, yy), 0.0),
+                lambda xx, yy: np.where(inside(xx, yy), spline(xx, yy, dx=True), 0.0))
