@@ -112,6 +112,11 @@ class AeroData:
         """How many Markov parameters Phi^(n)(0+) the data hold."""
         return self.markov.shape[0]
 
+    @property
+    def has_static(self) -> bool:
+        """True if -int Phi dt is given, so the static condition (28) can be imposed."""
+        return self.minus_int_phi is not None
+
     def steady(self) -> np.ndarray | None:
         """Steady force matrix A0 + int Phi dt of Eq. (26), or None without -int Phi."""
         if self.minus_int_phi is None:
@@ -143,20 +148,20 @@ class AeroData:
 
 
 def _provenance(meta) -> dict:
-    """meta as a plain dict of provenance: str keys, values str, int, float, bool, None or tuples of them."""
+    """meta as a plain dict of provenance: str keys, values str, int, float, bool, None or lists/tuples of them."""
     if not isinstance(meta, Mapping):
         raise TypeError(f"meta must be a dict of provenance (str -> str or number); got {type(meta).__name__}")
 
     def plain(value):
         if value is None or isinstance(value, (str, bool, int, float)):
             return True
-        return isinstance(value, tuple) and all(plain(v) for v in value)
+        return isinstance(value, (tuple, list)) and len(value) <= 64 and all(plain(v) for v in value)
 
     for key, value in meta.items():
         if not isinstance(key, str):
             raise TypeError(f"meta keys must be str; got {key!r}")
         if not plain(value):
-            raise TypeError(f"meta holds provenance only (str, numbers, tuples of them); meta[{key!r}] is a "
+            raise TypeError(f"meta holds provenance only (str, numbers, short lists of them); meta[{key!r}] is a "
                             f"{type(value).__name__}: return computed results in a typed result instead")
     return dict(meta)
 

@@ -132,26 +132,30 @@ def models(data) -> dict:
 # ------------------------------------------------------------------ Figs. 2-6
 @dataclass(frozen=True)
 class FigureSpec:
-    """One of the paper's Bode plots: element (i, j) of A(k), memory part only or the whole, dB or linear."""
+    """One of the paper's Bode plots: element (i, j) of A(k), memory part only or the whole, dB or linear
+    amplitude (or, log_amplitude, |A| on a log axis)."""
 
     number: int
     element: tuple
     memory: bool
     db: bool
     caption: str
+    log_amplitude: bool = False
 
 
+#: Figs. 4-6 draw the amplitude on a log axis (the paper's is linear): |A| grows like k^2 to 150-230 at k = 10,
+#: and on a linear axis the low-k differences the paper discusses (k <= 1) would show only in the phase.
 FIGURES = {
     2: FigureSpec(2, (0, 0), memory=False, db=True,
                   caption="Fig. 2 Bode plot of generalized force of bending mode due to bending mode motion."),
     3: FigureSpec(3, (0, 0), memory=True, db=False,
                   caption="Fig. 3 Bode plot of memory component in generalized force of bending mode due to "
                           "bending mode motion."),
-    4: FigureSpec(4, (0, 1), memory=False, db=False,
+    4: FigureSpec(4, (0, 1), memory=False, db=False, log_amplitude=True,
                   caption="Fig. 4 Bode plot of generalized force of bending mode due to torsion mode motion."),
-    5: FigureSpec(5, (0, 2), memory=False, db=False,
+    5: FigureSpec(5, (0, 2), memory=False, db=False, log_amplitude=True,
                   caption="Fig. 5 Bode plot of generalized force of bending mode due to control mode motion."),
-    6: FigureSpec(6, (1, 1), memory=False, db=False,
+    6: FigureSpec(6, (1, 1), memory=False, db=False, log_amplitude=True,
                   caption="Fig. 6 Bode plot of generalized force of torsion mode due to torsion mode motion."),
 }
 

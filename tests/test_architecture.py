@@ -46,7 +46,7 @@ def test_the_check_finds_a_meta_read():
 
 def plain(value):
     return value is None or isinstance(value, (str, bool, int, float)) or (
-        isinstance(value, tuple) and all(plain(v) for v in value))
+        isinstance(value, (tuple, list)) and all(plain(v) for v in value))
 
 
 def test_producers_put_only_provenance_in_meta():
@@ -60,6 +60,8 @@ def test_meta_refuses_computed_data():
     table1 = aw.paper.table1()
     with pytest.raises(TypeError, match=r"meta\['phi'\]"):
         table1.replace(meta={"phi": np.zeros((3, 3, 3))})
+    with pytest.raises(TypeError, match=r"meta\['t'\]"):
+        table1.replace(meta={"t": list(range(100))})      # a sampled signal is not provenance
     with pytest.raises(TypeError, match="meta must be a dict"):
         table1.replace(meta=[("t", 1.0)])
 
