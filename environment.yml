@@ -20,4 +20,8 @@ dependencies:
   - voila==0.5.13
   - playwright==1.66.0
   - pip:
+    - sphinx==9.0.4
+    - myst-nb==1.4.0
+    - sphinx-book-theme==1.4.0
+    - sphinx-mathjax-offline==0.0.2
     - -e .

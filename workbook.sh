@@ -4,6 +4,7 @@
 #   bash workbook.sh lab       open JupyterLab on the start page, notebooks/00-start.ipynb
 #   bash workbook.sh test      run every test: ruff, the unit tests and strict nbval on the notebooks
 #   bash workbook.sh execute   re-execute every notebook in place (after a change that moves a number)
+#   bash workbook.sh book      build the HTML book from the executed notebooks into build/book/html
 #   bash workbook.sh setup     only create or update the environment
 # The environment is (re)installed only when requirements.txt or pyproject.toml change.
 # AEROWORKBOOK_VENV=DIR puts the environment elsewhere.
@@ -76,8 +77,11 @@ case "$cmd" in
         MPLBACKEND=module://matplotlib_inline.backend_inline \
             "$VENV/bin/jupyter" nbconvert --to notebook --execute --inplace \
             --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.kernel_name=python3 "${notebooks[@]}" "$@" ;;
+    book)
+        setup
+        exec "$PY" book/build.py "$@" ;;
     *)
-        sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
+        sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
         [ -z "$cmd" ] || die "unknown command '$cmd'"
         exit 2 ;;
 esac

@@ -1,0 +1,152 @@
+"""Build the workbook as a static HTML book from the committed, executed notebooks.
+
+    python book/build.py [--out DIR] [--fresh]      (bash workbook.sh book runs this)
+
+Nothing is re-executed: the notebooks' saved outputs are the book's figures and numbers. The
+notebooks are staged into DIR/src, with three changes made to the copies only:
+
+* the chapters are the notebooks in the order the start page (00-start) links them, then any
+  notebook it does not link, by name (so a new notebook is never left out; the build says so);
+* cells tagged ``solution`` are folded away (closed until the reader opens them);
+* a widget's saved output (which needs a live kernel) becomes a pointer to "Run it yourself".
+
+Sphinx with MyST-NB and the book theme then writes DIR/html. MathJax comes from a Python package
+and is copied into the site, so the book opens with no network at all.
+"""
+
+import argparse
+import json
+import re
+import shutil
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+BOOK = ROOT / "book"
+NOTEBOOKS = ROOT / "notebooks"
+START = "00-start"
+WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
+WIDGET_NOTE = (
+    '<p class="aw-widget-note"><em>An interactive control: it needs a running kernel. '
+    'See <a href="run-it-yourself.html">Run it yourself</a> to use it in JupyterLab or as a Voila app.</em></p>'
+)
+LINK = re.compile(r"\]\(([^)#\s]+\.ipynb)(?:#[^)\s]*)?\)")
+
+
+def reading_order(notebooks: Path = NOTEBOOKS) -> tuple[list[str], list[str]]:
+    """Notebook names in reading order, and those the start page does not link (appended by name)."""
+    names = sorted(f.stem for f in notebooks.glob("*.ipynb"))
+    if START not in names:
+        raise SystemExit(f"book: the start page {START}.ipynb is missing from {notebooks}")
+    start = json.loads((notebooks / f"{START}.ipynb").read_text(encoding="utf-8"))
+    order = [START]
+    for cell in start["cells"]:
+        if cell["cell_type"] != "markdown":
+            continue
+        for target in LINK.findall("".join(cell["source"])):
+            stem = Path(target).stem
+            if stem in names and stem not in order:
+                order.append(stem)
+    unlinked = [n for n in names if n not in order]
+    return order + unlinked, unlinked
+
+
+def fold_solution(cell: dict) -> None:
+    """Cells tagged ``solution``: closed until opened (code by MyST-NB's hide-cell, text by a directive)."""
+    if cell["cell_type"] == "code":
+        tags = cell["metadata"].setdefault("tags", [])
+        if "hide-cell" not in tags:
+            tags.append("hide-cell")
+        cell["metadata"]["mystnb"] = {"code_prompt_show": "Show the solution",
+                                      "code_prompt_hide": "Hide the solution"}
+    elif cell["cell_type"] == "markdown":
+        source = "".join(cell["source"])
+        fence = ":" * max(4, 1 + max((len(m) for m in re.findall(r"^:{3,}", source, re.M)), default=0))
+        cell["source"] = f"{fence}{{solution}}\n{source.rstrip()}\n{fence}\n"
+
+
+def widget_outputs_to_note(cell: dict) -> None:
+    for out in cell.get("outputs", []):
+        data = out.get("data", {})
+        if WIDGET_MIME in data:
+            out["data"] = {"text/html": WIDGET_NOTE}
+
+
+def stage_notebook(path: Path, order: list[str]) -> dict:
+    name = path.stem
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    nb["metadata"].pop("widgets", None)    # saved widget state would pull in widget JavaScript
+    for cell in nb["cells"]:
+        if "solution" in cell.get("metadata", {}).get("tags", []):
+            fold_solution(cell)
+        widget_outputs_to_note(cell)
+    if name == START:
+        chapters = "\n".join(order[1:] + ["run-it-yourself"])
+        nb["cells"].append({"cell_type": "markdown", "metadata": {}, "id": "book-toctree",
+                            "source": f"```{{toctree}}\n:hidden:\n:maxdepth: 1\n\n{chapters}\n```\n"})
+    return nb
+
+
+def write_if_changed(path: Path, text: str) -> None:
+    """Unchanged sources keep their time stamps, so a repeated build only redoes what changed."""
+    if not path.exists() or path.read_text(encoding="utf-8") != text:
+        path.write_text(text, encoding="utf-8")
+
+
+def stage(src: Path, notebooks: Path = NOTEBOOKS) -> list[str]:
+    src.mkdir(parents=True, exist_ok=True)
+    order, unlinked = reading_order(notebooks)
+    if unlinked:
+        print(f"book: not linked from {START}, added at the end of the book: {', '.join(unlinked)}",
+              file=sys.stderr)
+    wanted = {f"{name}.ipynb" for name in order} | {"run-it-yourself.md"}
+    for name in order:
+        staged = stage_notebook(notebooks / f"{name}.ipynb", order)
+        write_if_changed(src / f"{name}.ipynb", json.dumps(staged, indent=1))
+    write_if_changed(src / "run-it-yourself.md", (BOOK / "run-it-yourself.md").read_text(encoding="utf-8"))
+    if (notebooks / "figures").is_dir():      # images that markdown cells may show
+        shutil.copytree(notebooks / "figures", src / "figures", dirs_exist_ok=True)
+    for old in src.iterdir():                 # a notebook deleted or renamed on main
+        if old.is_file() and old.name not in wanted:
+            old.unlink()
+    return order
+
+
+def build(out: Path, notebooks: Path = NOTEBOOKS, fresh: bool = False, quiet: bool = True) -> list[str]:
+    """Stage the notebooks of `notebooks` into out/src and write the site to out/html; the reading order."""
+    from sphinx.cmd.build import build_main
+
+    out = out.resolve()
+    order = stage(out / "src", notebooks)
+    if fresh:
+        shutil.rmtree(out / "html", ignore_errors=True)
+        shutil.rmtree(out / "doctrees", ignore_errors=True)
+    args = ["-b", "html", "-c", str(BOOK), "-d", str(out / "doctrees"), "-W", "--keep-going",
+            "-w", str(out / "warnings.txt")]
+    if quiet:
+        args.append("-q")
+    status = build_main([*args, str(out / "src"), str(out / "html")])
+    if status != 0:
+        raise SystemExit(f"book: the build failed (Sphinx warnings are errors here); see {out / 'warnings.txt'}")
+    return order
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, default=ROOT / "build" / "book",
+                        help="output folder (default build/book); the site is OUT/html")
+    parser.add_argument("--notebooks", type=Path, default=NOTEBOOKS,
+                        help="the folder of notebooks (default: the workbook's notebooks/)")
+    parser.add_argument("--fresh", action="store_true", help="rebuild every page, not only those that changed")
+    args = parser.parse_args(argv)
+    t0 = time.perf_counter()
+    order = build(args.out, args.notebooks.resolve(), fresh=args.fresh)
+    html = args.out.resolve() / "html"
+    print(f"book: {len(order)} notebooks + 'Run it yourself' in {time.perf_counter() - t0:.1f} s -> "
+          f"{html / 'index.html'}")
+    print(f"book: to read it, open that file, or serve it: python -m http.server -d {html} -b 127.0.0.1")
+
+
+if __name__ == "__main__":
+    main()
