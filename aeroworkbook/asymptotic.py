@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from types import MappingProxyType
 
 import numpy as np
 from numpy.polynomial import chebyshev as cheb
@@ -78,7 +79,7 @@ def _names(n_markov: int) -> list:
     return ["A2", "A1", "A0"] + [f"Phi^({n})(0+)" for n in range(n_markov)]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class AsymptoticFit:
     """The frequency route's result: AeroData and what the fits say about their accuracy.
 
@@ -94,6 +95,15 @@ class AsymptoticFit:
     relative_error: dict
     fits: tuple
     table: GAFTable = field(repr=False)
+
+    def __post_init__(self):
+        errors = {}
+        for name, arr in self.error.items():
+            arr = np.array(arr, dtype=float)
+            arr.setflags(write=False)
+            errors[name] = arr
+        object.__setattr__(self, "error", MappingProxyType(errors))
+        object.__setattr__(self, "relative_error", MappingProxyType(dict(self.relative_error)))
 
     def series_misfit(self, k=None) -> np.ndarray:
         """max_ij |A(k) - series(k)| / max_ij |A(k)| at the table's k > 0 (or at given table k):
@@ -216,7 +226,8 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
         A2=A2, A1=A1, A0=A0, markov=est[3:], minus_int_phi=None if steady is None else A0 - steady,
         mode_names=table.mode_names, source=f"asymptotic series (23) fitted to {code}",
         precision=float(min(max(rel[3:].max(), np.finfo(float).eps), 0.5)),
-        meta={"k_max": float(table.k[-1]), "windows": list(windows)},
+        meta={"producer": "aeroworkbook.asymptotic.fit", "k_max": float(table.k[-1]), "windows": tuple(windows),
+              "degree_offsets": tuple(offsets)},
     )
     return AsymptoticFit(data=data, error=dict(zip(names, err)), relative_error=dict(zip(names, rel.tolist())),
                          fits=tuple(fits), table=table)

@@ -51,7 +51,7 @@ def test_exact_recovery_from_a_finite_state_model(slow_model):
     for name, e in zip(r.relative_error, errors):
         assert e <= max(r.relative_error[name], 1e-13), (name, e, r.relative_error[name])
     # k = 0 is in the table: -int Phi = A0 - A(0) = -H F^-1 G ... up to the fitted A0.
-    assert r.data.has_static
+    assert r.data.minus_int_phi is not None
     assert rel(r.data.minus_int_phi, slow_model.A0 - slow_model.steady()) < 1e-8
 
 
