@@ -62,12 +62,15 @@ DEGREE_OFFSETS = (6, 8)
 
 def taylor_at_zero(u, y, n: int, degree: int, u_max: float, weights=None) -> np.ndarray:
     """Taylor coefficients y_i at u = 0, i < n, of a weighted least-squares Chebyshev series of the
-    given degree on [0, u_max] fitted to samples y (len(u), ...).  Returns (n, ...)."""
+    given degree on [0, u_max] fitted to samples y (len(u), ...).  Returns (n, ...).
+    LinAlgError if the samples do not determine the fit (too few distinct u)."""
     u = np.asarray(u, dtype=float)
     y = np.asarray(y, dtype=float)
     flat = y.reshape(u.size, -1)
     x = 2.0 * u / u_max - 1.0
-    c = cheb.chebfit(x, flat, degree, w=weights)
+    c, (_, rank, _, _) = cheb.chebfit(x, flat, degree, w=weights, full=True)
+    if rank < degree + 1:
+        raise np.linalg.LinAlgError(f"the points do not determine a degree-{degree} fit (rank {rank})")
     out = []
     for d in range(n):
         cd = cheb.chebder(c, d) if d else c
@@ -180,8 +183,11 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
             DI = min(need["I"] - 1 + off, npts - 4)
             if DR < need["R"] or DI < need["I"] or (k_lo, DR, DI) in [(f[0], f[2], f[3]) for f in fits]:
                 continue
-            cR = taylor_at_zero(u, R, need["R"], DR, 1.0 / k_lo**2, weights=k**2 / size)
-            cI = taylor_at_zero(u, I, need["I"], DI, 1.0 / k_lo**2, weights=k / size)
+            try:
+                cR = taylor_at_zero(u, R, need["R"], DR, 1.0 / k_lo**2, weights=k**2 / size)
+                cI = taylor_at_zero(u, I, need["I"], DI, 1.0 / k_lo**2, weights=k / size)
+            except np.linalg.LinAlgError:
+                continue                                    # clustered points: this fit is not determined
             c = np.empty((n_c, m, m))
             sign_R = (-1.0) ** np.arange(need["R"])
             sign_I = (-1.0) ** np.arange(need["I"])

@@ -168,3 +168,25 @@ def test_too_few_high_frequency_points(slow_model):
     k = np.concatenate([np.linspace(0.0, 2.9, 30), [3.5, 4.0, 6.0, 9.0]])
     with pytest.raises(ValueError, match="too few high-frequency points"):
         asymptotic.fit(k, slow_model.frequency_response(k))
+
+
+def test_garbage_tables_give_clear_errors():
+    # Random bad tables (shapes, orders, values): a ValueError or TypeError naming the problem, or
+    # (for a table that happens to be valid) a finite result; never another exception or a NaN.
+    rng = np.random.default_rng(7)
+    for _ in range(200):
+        K = int(rng.integers(0, 60))
+        m = int(rng.integers(1, 3))
+        k = np.sort(rng.uniform(0, 40, K)) if rng.random() < 0.7 else rng.uniform(-5, 40, K)
+        shape = (K, m, m) if rng.random() < 0.7 else tuple(int(s) for s in rng.integers(0, 4, rng.integers(1, 4)))
+        A = rng.normal(size=shape) + 1j * rng.normal(size=shape)
+        if A.size and rng.random() < 0.2:
+            A.flat[rng.integers(A.size)] = rng.choice([np.nan, np.inf])
+        if K > 1 and rng.random() < 0.2:
+            k[-1] = k[0]
+        try:
+            r = asymptotic.fit(k, A, n_markov=int(rng.integers(1, 5)), max_error=1e9)
+        except (ValueError, TypeError) as exc:
+            assert str(exc)
+        else:
+            assert np.all(np.isfinite(r.data.markov)) and np.all(np.isfinite(r.data.A0))
