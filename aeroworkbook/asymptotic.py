@@ -108,6 +108,11 @@ class AsymptoticFit:
         object.__setattr__(self, "error", MappingProxyType(errors))
         object.__setattr__(self, "relative_error", MappingProxyType(dict(self.relative_error)))
 
+    def supported(self, max_error: float = 0.1) -> int:
+        """How many Markov parameters, from Phi(0) on, have estimated relative errors <= max_error."""
+        rel = np.array([self.relative_error[n] for n in _names(self.data.n_markov)[3:]])
+        return int(np.sum(np.cumprod(rel <= max_error)))
+
     def series_misfit(self, k=None) -> np.ndarray:
         """max_ij |A(k) - series(k)| / max_ij |A(k)| at the table's k > 0 (or at given table k):
         how well the truncated series (23) with the fitted coefficients reproduces the table."""
@@ -146,7 +151,7 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
         exceeds this: the table does not support that many (extend it to higher k, or ask for fewer).
     steady : (m, m) array, optional
         A(0), the steady force of Eq. (26); by default the table's k = 0 row when it has one.
-        Gives -int Phi dt = A0 - A(0) (Eq. 28).
+        Gives -int Phi dt = A0 - A(0) (Eq. 28).  A table's A(0) must be real to 1e-3 (its real part is taken).
 
     Returns an `AsymptoticFit`; its `data` is the AeroData for `build_model`.
     """
@@ -220,7 +225,7 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
     A2, A1, A0 = est[0], est[1], est[2]
     if steady is None:
         steady = table.steady()
-        if steady is not None and np.abs(table.A[0].imag).max() > 1e-6 * max(np.abs(table.A[0]).max(), 1e-300):
+        if steady is not None and np.abs(table.A[0].imag).max() > 1e-3 * max(np.abs(table.A[0]).max(), 1e-300):
             raise ValueError(f"A(0) of the table is not real (max |Im A(0)| = {np.abs(table.A[0].imag).max():.3g}):"
                              " a steady force is real; check the table's k = 0 row")
     if steady is not None:

@@ -190,3 +190,17 @@ def test_garbage_tables_give_clear_errors():
             assert str(exc)
         else:
             assert np.all(np.isfinite(r.data.markov)) and np.all(np.isfinite(r.data.A0))
+
+
+@pytest.mark.parametrize("k_max, noise, low, high", [(50.0, 1e-12, 4, 4), (20.0, 1e-12, 3, 3), (50.0, 1e-10, 2, 3),
+                                                     (100.0, 1e-8, 1, 2), (100.0, 1e-6, 0, 0)])
+def test_what_the_frequency_route_needs(table1, k_max, noise, low, high):
+    # The README's statement, Markov parameters supported at max_error = 0.1 by a table of the
+    # p = 2 model of Table 1 with random relative errors (ranges over four noise seeds).
+    model = quiet_build(table1, 2)
+    k = np.linspace(0.0, k_max, int(8 * k_max) + 1)
+    A = model.frequency_response(k)
+    rng = np.random.default_rng(0)
+    A = A * (1 + noise * (rng.normal(size=A.shape) + 1j * rng.normal(size=A.shape)))
+    n = asymptotic.fit(k, A, n_markov=6, max_error=1e9).supported(0.1)
+    assert low <= n <= high, n
