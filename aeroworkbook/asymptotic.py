@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from types import MappingProxyType
 
 import numpy as np
 from numpy.polynomial import chebyshev as cheb
@@ -61,12 +62,15 @@ DEGREE_OFFSETS = (6, 8)
 
 def taylor_at_zero(u, y, n: int, degree: int, u_max: float, weights=None) -> np.ndarray:
     """Taylor coefficients y_i at u = 0, i < n, of a weighted least-squares Chebyshev series of the
-    given degree on [0, u_max] fitted to samples y (len(u), ...).  Returns (n, ...)."""
+    given degree on [0, u_max] fitted to samples y (len(u), ...).  Returns (n, ...).
+    LinAlgError if the samples do not determine the fit (too few distinct u)."""
     u = np.asarray(u, dtype=float)
     y = np.asarray(y, dtype=float)
     flat = y.reshape(u.size, -1)
     x = 2.0 * u / u_max - 1.0
-    c = cheb.chebfit(x, flat, degree, w=weights)
+    c, (_, rank, _, _) = cheb.chebfit(x, flat, degree, w=weights, full=True)
+    if rank < degree + 1:
+        raise np.linalg.LinAlgError(f"the points do not determine a degree-{degree} fit (rank {rank})")
     out = []
     for d in range(n):
         cd = cheb.chebder(c, d) if d else c
@@ -78,7 +82,7 @@ def _names(n_markov: int) -> list:
     return ["A2", "A1", "A0"] + [f"Phi^({n})(0+)" for n in range(n_markov)]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class AsymptoticFit:
     """The frequency route's result: AeroData and what the fits say about their accuracy.
 
@@ -94,6 +98,20 @@ class AsymptoticFit:
     relative_error: dict
     fits: tuple
     table: GAFTable = field(repr=False)
+
+    def __post_init__(self):
+        errors = {}
+        for name, arr in self.error.items():
+            arr = np.array(arr, dtype=float)
+            arr.setflags(write=False)
+            errors[name] = arr
+        object.__setattr__(self, "error", MappingProxyType(errors))
+        object.__setattr__(self, "relative_error", MappingProxyType(dict(self.relative_error)))
+
+    def supported(self, max_error: float = 0.1) -> int:
+        """How many Markov parameters, from Phi(0) on, have estimated relative errors <= max_error."""
+        rel = np.array([self.relative_error[n] for n in _names(self.data.n_markov)[3:]])
+        return int(np.sum(np.cumprod(rel <= max_error)))
 
     def series_misfit(self, k=None) -> np.ndarray:
         """max_ij |A(k) - series(k)| / max_ij |A(k)| at the table's k > 0 (or at given table k):
@@ -133,7 +151,7 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
         exceeds this: the table does not support that many (extend it to higher k, or ask for fewer).
     steady : (m, m) array, optional
         A(0), the steady force of Eq. (26); by default the table's k = 0 row when it has one.
-        Gives -int Phi dt = A0 - A(0) (Eq. 28).
+        Gives -int Phi dt = A0 - A(0) (Eq. 28).  A table's A(0) must be real to 1e-3 (its real part is taken).
 
     Returns an `AsymptoticFit`; its `data` is the AeroData for `build_model`.
     """
@@ -170,8 +188,11 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
             DI = min(need["I"] - 1 + off, npts - 4)
             if DR < need["R"] or DI < need["I"] or (k_lo, DR, DI) in [(f[0], f[2], f[3]) for f in fits]:
                 continue
-            cR = taylor_at_zero(u, R, need["R"], DR, 1.0 / k_lo**2, weights=k**2 / size)
-            cI = taylor_at_zero(u, I, need["I"], DI, 1.0 / k_lo**2, weights=k / size)
+            try:
+                cR = taylor_at_zero(u, R, need["R"], DR, 1.0 / k_lo**2, weights=k**2 / size)
+                cI = taylor_at_zero(u, I, need["I"], DI, 1.0 / k_lo**2, weights=k / size)
+            except np.linalg.LinAlgError:
+                continue                                    # clustered points: this fit is not determined
             c = np.empty((n_c, m, m))
             sign_R = (-1.0) ** np.arange(need["R"])
             sign_I = (-1.0) ** np.arange(need["I"])
@@ -204,7 +225,7 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
     A2, A1, A0 = est[0], est[1], est[2]
     if steady is None:
         steady = table.steady()
-        if steady is not None and np.abs(table.A[0].imag).max() > 1e-6 * max(np.abs(table.A[0]).max(), 1e-300):
+        if steady is not None and np.abs(table.A[0].imag).max() > 1e-3 * max(np.abs(table.A[0]).max(), 1e-300):
             raise ValueError(f"A(0) of the table is not real (max |Im A(0)| = {np.abs(table.A[0].imag).max():.3g}):"
                              " a steady force is real; check the table's k = 0 row")
     if steady is not None:
@@ -216,7 +237,8 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
         A2=A2, A1=A1, A0=A0, markov=est[3:], minus_int_phi=None if steady is None else A0 - steady,
         mode_names=table.mode_names, source=f"asymptotic series (23) fitted to {code}",
         precision=float(min(max(rel[3:].max(), np.finfo(float).eps), 0.5)),
-        meta={"k_max": float(table.k[-1]), "windows": list(windows)},
+        meta={"producer": "aeroworkbook.asymptotic.fit", "k_max": float(table.k[-1]), "windows": tuple(windows),
+              "degree_offsets": tuple(offsets)},
     )
     return AsymptoticFit(data=data, error=dict(zip(names, err)), relative_error=dict(zip(names, rel.tolist())),
                          fits=tuple(fits), table=table)
