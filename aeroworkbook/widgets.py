@@ -20,7 +20,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import paper, reproduce
+from . import example, paper
 from .aerodata import AeroData
 from .model import FiniteStateModel, build_model
 from .realization import IllConditionedWarning, max_order, required_markov
@@ -102,33 +102,31 @@ def source_reference(name: str) -> Reference:
 
 def _lattice_reference(grid, label: str, with_data: bool = False) -> Reference:
     """The vortex method (the lattice's harmonic solution) on `grid` at the figures' reference points."""
-    from .modes import paper_modes
-    from .vlm import harmonic
-
-    k = reproduce.REFERENCE_K
-    A = harmonic(reproduce.example_wing(grid), paper_modes(), k)
-    return Reference(label, k, A, _lattice_data(grid, 6) if with_data else None)
+    return Reference(label, example.REFERENCE_K, example.reference(grid), _lattice_data(grid) if with_data else None)
 
 
-def _lattice_data(grid, n_markov: int) -> AeroData:
-    # The producer (aero_data) refuses a count that the grid's time response does not support.
-    return reproduce.example_data(grid, n_markov=n_markov)
+def _lattice_data(grid) -> AeroData:
+    """The example's data on `grid` with as many Markov parameters as its time response supports
+    (estimated error <= 10 %, the producer's count)."""
+    result = example.lattice(grid, max_error=np.inf)
+    return result.truncated(result.supported_markov(0.1))
 
 
-def _lattice_source(grid, n_markov: int, default: bool = False) -> DataSource:
+def _lattice_source(grid, default: bool = False) -> DataSource:
     nc, ns = grid
     return DataSource(
         name=f"our lattice, {nc} x {ns}" + (" (default)" if default else ""),
         phrase=f"our lattice on the {nc} x {ns} grid",
-        data=lambda: _lattice_data(grid, n_markov),
+        data=lambda: _lattice_data(grid),
         reference=lambda: _lattice_reference(grid, f"vortex method ({nc} x {ns})"))
 
 
-DEFAULT_SOURCE = "our lattice, 20 x 30 (default)"
-_REF = reproduce.EXAMPLE_GRID
-register(_lattice_source((20, 30), 6, default=True))
-register(_lattice_source((10, 15), 4))
-register(_lattice_source((40, 30), 6))
+DEFAULT_SOURCE = "our lattice, {} x {} (default)".format(*example.GRID)
+_REF = example.GRID
+register(_lattice_source(example.GRID, default=True))
+for _grid in example.GRIDS:
+    if _grid != example.GRID:
+        register(_lattice_source(_grid))
 # The paper prints no vortex-method numbers, only Figs. 2-6: Table 1 is drawn against our lattice's
 # reference, with the same model from our lattice's data beside it.
 register(DataSource(
@@ -233,7 +231,7 @@ def explorer_state(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = Fals
         raise ValueError(f"element must be a pair (i, j) of mode indices; got {element!r}") from None
     if not (0 <= i < data.m and 0 <= j < data.m):
         raise ValueError(f"element must index the {data.m} x {data.m} matrix; got {element!r}")
-    k = reproduce.FIGURE_K if k is None else np.asarray(k, dtype=float)
+    k = example.FIGURE_K if k is None else np.asarray(k, dtype=float)
     p, static = int(p), bool(static)
     state = ExplorerState(source, p, static, (i, j), data.mode_names, None, "", k,
                           curves=[("0th order", build_model(data, 0).frequency_response(k)[:, i, j])],
@@ -260,7 +258,7 @@ def explorer_state(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = Fals
             notes.append(f"cond(S0) = {model.cond_S0:.2g}, so the poles are sensitive to the data (notebook 03).")
         if ref.data is None:
             A_ref = model.frequency_response(ref.k)[:, i, j]
-            err = reproduce.band_errors(A_ref, ref.A[:, i, j], ref.k)
+            err = example.band_errors(A_ref, ref.A[:, i, j], ref.k)
             notes.append("Against its reference this model is off by " + ", ".join(
                 f"{_percent(e)} at {band}" for band, e in err.items()) + ".")
     if ref.data is not None:
@@ -271,11 +269,11 @@ def explorer_state(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = Fals
         state.mismatch = f"{'same model' if q else '0th order'}, from the reference's data"
         state.curves.append((state.mismatch, twin.frequency_response(k)[:, i, j]))
         ours = state.model if both else build_model(data, 0)
-        gap = reproduce.band_errors(ours.frequency_response(ref.k)[:, i, j], twin.frequency_response(ref.k)[:, i, j],
+        gap = example.band_errors(ours.frequency_response(ref.k)[:, i, j], twin.frequency_response(ref.k)[:, i, j],
                                     ref.k)
         notes.append(f"The reference comes from another computation than {spec.phrase}: the gap between the "
                      f"{'0th-order' if q == 0 else 'two model'} curves is a difference in the data "
-                     f"(up to {_percent(gap[reproduce.BANDS[0][0]])} at {reproduce.BANDS[0][0]} in this element), "
+                     f"(up to {_percent(gap[example.BANDS[0][0]])} at {example.BANDS[0][0]} in this element), "
                      "not model error.")
     state.message = " ".join(notes)
     return state
@@ -318,7 +316,7 @@ def explorer_frame(source: str, element) -> Frame:
         return _frame_cache[key]
     data, ref = source_data(source), source_reference(source)
     i, j = key[1]
-    k = reproduce.FIGURE_K
+    k = example.FIGURE_K
     db = (i, j) == (0, 0)
     datasets = [data] + ([ref.data] if ref.data is not None else [])
     curves, poles = [build_model(data, 0).frequency_response(k)[:, i, j]], [np.zeros(0)]
@@ -456,6 +454,9 @@ class _Blitter:
             return
         canvas.restore_region(self.background)
         self.panels.draw_dynamic(self.fig)
+        # A whole frame, not a difference to the last one: the front end may drop a frame when the
+        # next arrives before it has loaded (a fast drag), and a later difference would then be wrong.
+        canvas._force_full = True
         canvas.blit(self.fig.bbox)
 
 

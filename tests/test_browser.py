@@ -67,9 +67,12 @@ def signature(page) -> str:
 
 def wait_for_new_figure(page, old: str, timeout_ms=60_000):
     """Wait until every live figure (the pole map and the Bode plot) differs from `old`."""
-    page.wait_for_function(f"() => {{ const now = ({CANVAS_SIGNATURE})().split(' '), old = {old!r}.split(' ');"
-                           " return now.length === old.length && now.every((s, n) => s !== old[n]); }",
-                           timeout=timeout_ms)
+    try:
+        page.wait_for_function(f"() => {{ const now = ({CANVAS_SIGNATURE})().split(' '), old = {old!r}.split(' ');"
+                               " return now.length === old.length && now.every((s, n) => s !== old[n]); }",
+                               timeout=timeout_ms)
+    except sync_api.TimeoutError:
+        raise AssertionError(f"the figures did not change: {old} -> {signature(page)}; {summary(page)}") from None
 
 
 def wait_for_summary(page, words: str, present: bool = True, timeout_ms=60_000):

@@ -23,9 +23,19 @@ def test_quick_start_is_two_commands_and_ci_runs_the_test_one():
 
 def test_workbook_script_knows_its_commands():
     script = (ROOT / "workbook.sh").read_text()
-    for cmd in ("lab)", "test)", "execute)", "setup)"):
+    for cmd in ("lab)", "app)", "test)", "execute)", "setup)"):
         assert cmd in script
-    assert "notebooks/00-start.ipynb" in script
+    assert "00-start.ipynb" in script and "app/explorer.ipynb" in script
+    assert (ROOT / "app" / "explorer.ipynb").exists()
+
+
+def test_reading_the_notebooks_does_not_dirty_the_repository():
+    """`bash workbook.sh lab` opens JupyterLab on work/, a copy of notebooks/ that git ignores."""
+    script = (ROOT / "workbook.sh").read_text()
+    lab = script.split("    lab)", 1)[1].split(";;", 1)[0]
+    assert "cp -r notebooks work" in lab and "--ServerApp.root_dir=work" in lab and "--fresh" in lab
+    ignored = (ROOT / ".gitignore").read_text().split()
+    assert "/work/" in ignored and "/work.previous/" in ignored
 
 
 def pins(lines):

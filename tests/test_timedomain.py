@@ -14,11 +14,19 @@ HP = [aw.modes.heave(), aw.modes.pitch(0.0)]
 
 
 def smooth_pulse(t, d=0, T=4.0):
-    """sin^4(pi t / T) on [0, T]: q, q', q'', q''' all vanish at the start."""
-    a = np.pi / T
-    s, c = np.sin(a * t), np.cos(a * t)
-    v = [s**4, 4 * a * s**3 * c, 4 * a * a * (3 * s * s * c * c - s**4), 4 * a**3 * (6 * s * c**3 - 10 * s**3 * c)][d]
-    return np.where((t >= 0) & (t <= T), v, 0.0)
+    return td.smooth_pulse(t, d, T)
+
+
+def test_smooth_pulse_derivatives_are_consistent():
+    """Each derivative of sin^4 is the numerical derivative of the one before."""
+    t = np.linspace(-1.0, 5.0, 6001)
+    for d in (1, 2, 3):
+        slope = np.gradient(td.smooth_pulse(t, d - 1, 4.0), t)
+        inside = np.abs(t - 2.0) < 1.99                         # central differences away from the ends
+        np.testing.assert_allclose(slope[inside], td.smooth_pulse(t, d, 4.0)[inside], atol=1e-4)
+    assert td.smooth_pulse(-0.5) == 0 and td.smooth_pulse(4.0, 0, 4.0) == pytest.approx(0, abs=1e-30)
+    with pytest.raises(ValueError, match="derivative"):
+        td.smooth_pulse(t, 4)
 
 
 @pytest.fixture(autouse=True)
@@ -115,8 +123,8 @@ def test_modes_helpers_eq1_3_4_6():
 
 def test_finite_state_model_tracks_the_lattice_for_a_flap_pulse():
     """Issue 7, part 4: a smooth control-surface pulse, model (scipy lsim) against direct marching."""
-    data = aw.reproduce.example_data()
-    wing = aw.reproduce.example_wing()
+    data = aw.example.data()
+    wing = aw.example.wing()
     modes = aw.modes.paper_modes()
     L, dt = 200, wing.dx
     tl = dt * np.arange(1, L + 1)
@@ -134,3 +142,20 @@ def test_finite_state_model_tracks_the_lattice_for_a_flap_pulse():
             fm = aw.simulate(m, ts, Q, Qd, Qdd)[1::2]
             errs[p] = (np.abs(fm - f).max(axis=0) / np.abs(f).max(axis=0)).max()
     assert errs[2] < 0.01 < errs[1] < errs[0]
+
+
+def test_memory_kernel_third_differences_and_taylor_start():
+    """Phi°(t) = exp(-t) M: Phi = -exp(-t) M, Markov parameters (-1)^(n+1) M; second order in dt."""
+    M = np.array([[1.0, 2.0], [0.5, -1.0]])
+    errs = []
+    for dt in (0.1, 0.05):
+        t = dt * (np.arange(1, 81) - 0.5)
+        phi = np.exp(-t)[:, None, None] * M
+        markov = [(-1.0) ** (n + 1) * M for n in range(4)]
+        tk, Phi = aw.timedomain.memory_kernel(t, phi, markov)
+        assert np.allclose(tk, dt * np.arange(tk.size))
+        errs.append(np.abs(Phi + np.exp(-tk)[:, None, None] * M).max())
+    assert errs[1] < errs[0] / 3.5          # second order: the error falls about fourfold
+    assert errs[1] < 1e-3
+    with pytest.raises(ValueError, match="phi_circ"):
+        aw.timedomain.memory_kernel(t[:3], phi[:3])

@@ -40,7 +40,7 @@ def test_lattice_source_drawn_against_its_own_reference():
     assert W.source_reference(W.DEFAULT_SOURCE).data is None and s.mismatch is None
     # the model meets its own reference at k = 0 (static condition) to round-off
     A0 = s.model.frequency_response([0.0])[0, 0, 1]
-    assert abs(A0 - aw.vlm.harmonic(aw.reproduce.example_wing(), aw.modes.paper_modes(), [0.0])[0, 0, 1]) < 1e-8
+    assert abs(A0 - aw.vlm.harmonic(aw.example.wing(), aw.modes.paper_modes(), [0.0])[0, 0, 1]) < 1e-8
     assert "Against its reference this model is off by" in s.message
 
 
@@ -49,7 +49,7 @@ def test_each_lattice_grid_has_its_own_reference():
         ref = W.source_reference(name)
         nc, ns = (int(v) for v in re.findall(r"(\d+) x (\d+)", name)[0])
         assert ref.data is None and f"{nc} x {ns}" in ref.label
-        A = aw.vlm.harmonic(aw.reproduce.example_wing((nc, ns)), aw.modes.paper_modes(), ref.k)
+        A = aw.vlm.harmonic(aw.example.wing((nc, ns)), aw.modes.paper_modes(), ref.k)
         np.testing.assert_allclose(ref.A, A)
 
 
@@ -65,7 +65,7 @@ def test_printed_table1_mismatch_is_drawn_and_labelled():
         lattice = aw.build_model(W.source_data(W.DEFAULT_SOURCE), 2, True)
     np.testing.assert_allclose(twin, lattice.frequency_response(s.k)[:, 1, 1])
     k_ref = s.reference[1]
-    gap = aw.reproduce.band_errors(s.model.frequency_response(k_ref)[:, 1, 1],
+    gap = aw.example.band_errors(s.model.frequency_response(k_ref)[:, 1, 1],
                                    lattice.frequency_response(k_ref)[:, 1, 1], k_ref)["k <= 0.1"]
     assert f"a difference in the data (up to {gap:.0%} at k <= 0.1" in s.message and "not model error" in s.message
     # where Table 1 cannot give the model, the 0th-order curves are compared instead
