@@ -19,6 +19,7 @@ dependencies:
   - ruff==0.17.7
   - voila==0.5.13
   - playwright==1.66.0
+  - control==0.10.2
   - pip:
     - sphinx==9.0.4
     - myst-nb==1.4.0

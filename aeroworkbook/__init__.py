@@ -26,13 +26,15 @@ from . import (
     widgets,
 )
 from .aerodata import AeroData
-from .model import FiniteStateModel, build_model, simulate
+from .model import AeroModel, FiniteStateModel, StateSpaceModel, build_model, simulate
 from .realization import IllConditionedWarning
 
 __version__ = "0.1.0"
 
 __all__ = [
     "AeroData",
+    "AeroModel",
+    "StateSpaceModel",
     "aeroelastic",
     "approximations",
     "asymptotic",

@@ -7,9 +7,9 @@
 * ERA (Juang and Pappa's eigensystem realization) on a sampled time response Phi°(t): the memory
   kernel sampled at the time step, realized from its block Hankel matrix by SVD at a chosen order.
 
-Each returns an object with `frequency_response(k)`, `poles()`, `is_stable()` and `order` (ERA a
-`FiniteStateModel`), and says what the user had to decide (`choices`, or ERA's `source`).  The
-paper's argument is that its method needs only p.
+Each returns a `model.StateSpaceModel` (the interface `model.AeroModel` of every model here), so it
+feeds `simulate`, the aeroelastic state equation and the flutter code, and says what the user had to
+decide (`choices`, or ERA's `source`).  The paper's argument is that its method needs only p.
 """
 
 from __future__ import annotations
@@ -19,43 +19,51 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.linalg import logm
 
-from .model import FiniteStateModel
+from .model import StateSpaceModel
 
-__all__ = ["RationalApproximation", "roger", "minimum_state", "era"]
+__all__ = ["RationalApproximation", "ERAModel", "roger", "minimum_state", "era"]
 
 
-@dataclass
-class RationalApproximation:
-    """A(k) ~ A0 + jk A1 + (jk)^2 A2 + D (jk I - R)^-1 E jk  (Roger's form is the block-diagonal case)."""
+@dataclass(frozen=True, eq=False, kw_only=True)
+class RationalApproximation(StateSpaceModel):
+    """A(k) ~ A0 + jk A1 + (jk)^2 A2 + D (jk I - R)^-1 E jk  (Roger's form is the block-diagonal case),
+    held as the state space of Eq. (15).
 
-    name: str
-    A0: np.ndarray
-    A1: np.ndarray
-    A2: np.ndarray
-    R: np.ndarray
+    Since jk (jk I - R)^-1 = I + R (jk I - R)^-1, the lag terms are D E + D (jk I - R)^-1 R E: the state
+    space has F = R, G = R E, H = D and the nonmemory stiffness A0 + D E (so `A0` here is not A(0); that
+    is `A0_fit`, the fitted constant term).  `choices` records what the user had to decide.
+    """
+
     D: np.ndarray
     E: np.ndarray
     choices: dict = field(default_factory=dict)
 
+    @classmethod
+    def from_lags(cls, name, A0, A1, A2, R, D, E, choices=None, mode_names=(), source="") -> RationalApproximation:
+        """The approximation from its fitted form: constant A0, A1, A2 and the lag terms (R, D, E)."""
+        A0, A1, A2, R, D, E = (np.asarray(a, dtype=float) for a in (A0, A1, A2, R, D, E))
+        return cls(A2=A2, A1=A1, A0=A0 + D @ E, F=R, G=R @ E, H=D, D=D, E=E, choices=dict(choices or {}),
+                   mode_names=tuple(mode_names), source=source or f"{name} fit", label=name)
+
     @property
-    def order(self) -> int:
-        return self.R.shape[0]
+    def R(self) -> np.ndarray:
+        """The lag matrix R = F (diag(-beta) for minimum state, blocks -beta_l I for Roger)."""
+        return self.F
 
-    def poles(self) -> np.ndarray:
-        return np.linalg.eigvals(self.R) if self.order else np.zeros(0, complex)
+    @property
+    def A0_fit(self) -> np.ndarray:
+        """The fitted constant term A0 of the rational form: A(0)."""
+        return self.A0 - self.D @ self.E
 
-    def is_stable(self) -> bool:
-        return bool(np.all(self.poles().real < 0))
 
-    def frequency_response(self, k) -> np.ndarray:
-        k = np.atleast_1d(np.asarray(k, dtype=float))
-        jk = 1j * k[:, None, None]
-        out = self.A0 + jk * self.A1 + jk**2 * self.A2
-        if self.order:
-            eye = np.eye(self.order)
-            X = np.linalg.solve(jk * eye - self.R, np.broadcast_to(self.E, (k.size, *self.E.shape)))
-            out = out + jk * (self.D @ X)
-        return out
+@dataclass(frozen=True, eq=False, kw_only=True)
+class ERAModel(StateSpaceModel):
+    """A model realized by ERA from a sampled response: the data's nonmemory part and the realized
+    memory (F, G, H); `hankel_sv` the singular values of the block Hankel matrix, `dt` its time step."""
+
+    hankel_sv: np.ndarray
+    dt: float
+    rows: int
 
 
 def _check(k, A):
@@ -101,9 +109,9 @@ def roger(k, A, lags, weights=None) -> RationalApproximation:
     # jk/(jk + b) A_l = jk A_l (jk + b)^-1: D = [A_l ...], E = [I; I; ...]
     D = np.hstack(list(coef[3:]))
     E = np.vstack([np.eye(m)] * n_l)
-    return RationalApproximation("Roger", coef[0], coef[1], coef[2], R, D, E,
-                                 {"lags": lags.tolist(), "frequency points": k.size,
-                                  "weights": "uniform" if weights is None else "given"})
+    return RationalApproximation.from_lags("Roger", coef[0], coef[1], coef[2], R, D, E,
+                                           {"lags": lags.tolist(), "frequency points": k.size,
+                                            "weights": "uniform" if weights is None else "given"})
 
 
 def minimum_state(k, A, lags, iterations: int = 60, weights=None, seed: int = 0) -> RationalApproximation:
@@ -143,9 +151,10 @@ def minimum_state(k, A, lags, iterations: int = 60, weights=None, seed: int = 0)
             polyc[:, i, :] = c[:3 * m].reshape(m, 3).T
             D[i] = c[3 * m:]
     R = np.diag(-lags)
-    return RationalApproximation("minimum state", polyc[0], polyc[1], polyc[2], R, D, E,
-                                 {"lags": lags.tolist(), "frequency points": k.size, "iterations": iterations,
-                                  "weights": "uniform" if weights is None else "given", "seed": seed})
+    return RationalApproximation.from_lags("minimum state", polyc[0], polyc[1], polyc[2], R, D, E,
+                                           {"lags": lags.tolist(), "frequency points": k.size,
+                                            "iterations": iterations, "seed": seed,
+                                            "weights": "uniform" if weights is None else "given"})
 
 
 def era(t, phi, order: int, data, rows: int | None = None):
@@ -156,8 +165,7 @@ def era(t, phi, order: int, data, rows: int | None = None):
     The memory kernel Phi = Phi°''' is sampled at the time step by third differences of Phi°; its
     samples h_n = Phi(n dt) dt are the Markov parameters of a discrete-time system, realized from
     their block Hankel matrix (rows x rows blocks) by SVD at `order` states, A_d = exp(F dt).
-    Returns a FiniteStateModel (method 'era') with the data's nonmemory part; the choices made are
-    stated in its `source`.
+    Returns an `ERAModel` with the data's nonmemory part; the choices made are stated in its `source`.
     """
     t = np.asarray(t, dtype=float)
     phi = np.asarray(phi, dtype=float)
@@ -182,8 +190,8 @@ def era(t, phi, order: int, data, rows: int | None = None):
     F = np.real(logm(Ad)) / dt
     # h_n = C Ad^(n-1) B, and Phi(n dt) dt = H exp(F n dt) G dt: B = Ad G dt (h starts at t = dt).
     G = np.linalg.solve(Ad, B) / dt
-    return FiniteStateModel(A2=np.array(data.A2), A1=np.array(data.A1), A0=np.array(data.A0), F=F, G=G, H=C,
-                            p=max(order // m, 1), static=False, mode_names=data.mode_names,
-                            source=f"ERA on {data.source}: {h.shape[0]} kernel samples, dt = {dt:g}, "
-                                   f"{rows} x {rows} Hankel blocks, {order} states",
-                            method="era", cond_S0=float(s[0] / s[order - 1]), hankel_sv=s)
+    return ERAModel(A2=np.array(data.A2), A1=np.array(data.A1), A0=np.array(data.A0), F=F, G=G, H=C,
+                    mode_names=data.mode_names, label=f"ERA, {order} states",
+                    source=f"ERA on {h.shape[0]} kernel samples, dt = {dt:g}, {rows} x {rows} Hankel blocks, "
+                           f"{order} states; nonmemory part from {data.source}",
+                    hankel_sv=s, dt=dt, rows=rows)

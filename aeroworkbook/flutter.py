@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .aeroelastic import state_matrix
-from .model import build_model
+from .model import AeroModel, build_model
 from .theodorsen import airfoil_A, airfoil_aero_data
 
 __all__ = ["FlutterPoint", "ModalSystem", "TypicalSection", "interpolate_A"]
@@ -84,8 +84,12 @@ class ModalSystem:
     def flutter_state_space(self, model, U_max: float = 6.0, n_scan: int = 121) -> FlutterPoint:
         """The lowest U where an oscillatory root of the state equation crosses into Re > 0.
 
-        ValueError if the aerodynamic model is unstable by itself (every speed would be unstable).
+        `model` is any aerodynamic model of the package (`model.AeroModel`: the Markov realization,
+        ERA, Roger, minimum state, a printed triplet of Table 2) for these coordinates; for the
+        typical section, `section.aero_model(p, static)` is the paper's.  ValueError if the
+        aerodynamic model is unstable by itself (every speed would be unstable).
         """
+        _check_model(model, self.M.shape[0])
         if not model.is_stable():
             raise ValueError(f"the aerodynamic model ({model.name}) is itself unstable: poles "
                              f"{np.round(model.poles(), 4)}; there is no flutter boundary to find")
@@ -136,10 +140,14 @@ class TypicalSection(ModalSystem):
         """
         return build_model(airfoil_aero_data(self.a, max(2 * p, 1)), p, static, method="svd")
 
-    def flutter_state_space(self, p: int = 2, static: bool = False, U_max: float = 6.0,
-                            n_scan: int = 121) -> FlutterPoint:
-        """The flutter point of the state equation with the paper's model of degree p."""
-        return super().flutter_state_space(self.aero_model(p, static), U_max, n_scan)
+
+def _check_model(model, m: int) -> None:
+    if not isinstance(model, AeroModel):
+        raise TypeError(f"model must be an aerodynamic model (A2, A1, A0, F, G, H, poles(), ...), e.g. "
+                        f"build_model(data, p) or section.aero_model(p, static); got {type(model).__name__} "
+                        f"{model!r:.40}")
+    if model.m != m:
+        raise ValueError(f"the model has {model.m} coordinates and the structure {m}")
 
 
 def _boundary(roots_of_U, U_max, n_scan, method) -> FlutterPoint:

@@ -7,6 +7,8 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 
@@ -14,17 +16,52 @@ from . import realization as _r
 from . import validation as _v
 from .aerodata import AeroData, _reduced_frequencies, asymptotic_series, nonmemory_response
 
-__all__ = ["FiniteStateModel", "build_model", "simulate"]
+__all__ = ["AeroModel", "StateSpaceModel", "FiniteStateModel", "build_model", "simulate"]
 
 METHODS = ("hankel", "svd")
 
 
-@dataclass(frozen=True)
-class FiniteStateModel:
-    """Nonmemory matrices A2, A1, A0 and the augmented triplet (F, G, H) of Eq. (14).
+@runtime_checkable
+class AeroModel(Protocol):
+    """The one interface of every finite-state aerodynamic model in the package, whatever built it
+    (the Markov realization, ERA, Roger, minimum state, the printed triplets of Table 2):
 
-    Build it with `build_model`; `p` is the degree of approximation, `order` = N the
-    number of augmented states (m p, or the numerical rank with method='svd').
+        f = A2 q'' + A1 q' + A0 q + H z,   z' = F z + G q                    (15)
+
+    so that each one feeds `simulate`, `aeroelastic.state_matrix` and the flutter code."""
+
+    A2: np.ndarray
+    A1: np.ndarray
+    A0: np.ndarray
+    F: np.ndarray
+    G: np.ndarray
+    H: np.ndarray
+
+    @property
+    def m(self) -> int: ...
+
+    @property
+    def order(self) -> int: ...
+
+    def poles(self) -> np.ndarray: ...
+
+    def is_stable(self) -> bool: ...
+
+    def frequency_response(self, k) -> np.ndarray: ...
+
+    def memory_response(self, k) -> np.ndarray: ...
+
+    def to_scipy(self): ...
+
+    def to_control(self): ...
+
+
+@dataclass(frozen=True, eq=False)
+class StateSpaceModel:
+    """Nonmemory matrices A2, A1, A0 and an augmented triplet (F, G, H): the form of Eq. (15).
+
+    The base of every model class; `FiniteStateModel` (the paper's realization) adds how it was
+    built.  `label` names the model in plots and tables.
     """
 
     A2: np.ndarray
@@ -33,13 +70,9 @@ class FiniteStateModel:
     F: np.ndarray
     G: np.ndarray
     H: np.ndarray
-    p: int
-    static: bool
-    mode_names: tuple
-    source: str
-    method: str = "hankel"
-    cond_S0: float = 1.0
-    hankel_sv: np.ndarray | None = None
+    mode_names: tuple = ()
+    source: str = ""
+    label: str = ""
 
     @property
     def m(self) -> int:
@@ -53,12 +86,14 @@ class FiniteStateModel:
 
     @property
     def name(self) -> str:
-        """A label like 'p = 2 (6th order), static condition'."""
-        if self.order == 0:
-            return "0th order (nonmemory)"
-        if self.method not in METHODS:
-            return f"{self.method.upper()}, {self.order} states"
-        return f"{_ordinal(self.order)} order{', static condition' if self.static else ''}"
+        """The model's label, or its number of states."""
+        return self.label or f"{self.order} states"
+
+    @cached_property
+    def _eig(self):
+        """(lambda, V, cond(V)) of F, computed once per model."""
+        lam, V = np.linalg.eig(self.F)
+        return lam, V, float(np.linalg.cond(V))
 
     def poles(self) -> np.ndarray:
         """Characteristic roots lambda of F (Eq. 31), by decreasing real part."""
@@ -148,8 +183,8 @@ class FiniteStateModel:
         k = _reduced_frequencies(k)
         if self.order == 0:
             return np.zeros((k.size, self.m, self.m), complex)
-        lam, V = np.linalg.eig(self.F)
-        if np.linalg.cond(V) < 1e4:
+        lam, V, cond_V = self._eig
+        if cond_V < 1e4:
             # Modal form: H (jk - F)^-1 G = sum_i h_i g_i^T / (jk - lambda_i), O(N m^2) per frequency;
             # only where the eigenvectors are well conditioned (the error is about cond(V) eps).
             Hd = self.H @ V
@@ -192,6 +227,52 @@ class FiniteStateModel:
         if self.order == 0:
             raise ValueError("the nonmemory model (p = 0) has no augmented states; its memory part is zero")
         return signal.StateSpace(self.F, self.G, self.H, np.zeros((self.m, self.m)))
+
+    def to_control(self):
+        """The memory part (14) as a python-control `StateSpace` (inputs q, outputs f_memo, named after
+        the modes).  Needs python-control: pip install 'aeroworkbook[control]'."""
+        try:
+            import control
+        except ImportError:
+            raise ImportError("to_control() needs python-control: pip install 'aeroworkbook[control]' "
+                              "(or use to_scipy())") from None
+        if self.order == 0:
+            raise ValueError("the nonmemory model (p = 0) has no augmented states; its memory part is zero")
+        # python-control allows no '.' in a signal name ("pitch about x = -0.2")
+        names = [n.replace(".", "_") for n in (self.mode_names or [f"mode {i + 1}" for i in range(self.m)])]
+        return control.ss(self.F, self.G, self.H, np.zeros((self.m, self.m)),
+                          inputs=[f"q[{n}]" for n in names], outputs=[f"f_memo[{n}]" for n in names],
+                          states=[f"z[{i + 1}]" for i in range(self.order)], name=self.name.replace(".", "_"))
+
+    def __repr__(self) -> str:
+        poles = np.array2string(self.poles(), precision=4)
+        return (f"{type(self).__name__}({self.name}: N = {self.order}, m = {self.m}, "
+                f"stable = {self.is_stable()}, poles = {poles}, from {self.source!r})")
+
+
+@dataclass(frozen=True, eq=False, kw_only=True)
+class FiniteStateModel(StateSpaceModel):
+    """The paper's model: A2, A1, A0 and the augmented triplet (F, G, H) of Eq. (14) realized from the
+    Markov parameters.
+
+    Build it with `build_model`; `p` is the degree of approximation, `order` = N the
+    number of augmented states (m p, or the numerical rank with method='svd').
+    """
+
+    p: int
+    static: bool
+    method: str = "hankel"
+    cond_S0: float = 1.0
+    hankel_sv: np.ndarray | None = None
+
+    @property
+    def name(self) -> str:
+        """A label like '6th order, static condition'."""
+        if self.label:
+            return self.label
+        if self.order == 0:
+            return "0th order (nonmemory)"
+        return f"{_ordinal(self.order)} order{', static condition' if self.static else ''}"
 
     def __repr__(self) -> str:
         poles = np.array2string(self.poles(), precision=4)
@@ -252,7 +333,7 @@ def build_model(data: AeroData, p: int, static: bool = False, method: str = "han
     return FiniteStateModel(F=F, G=G, H=H, cond_S0=float(cond), hankel_sv=sv, **common)
 
 
-def simulate(model: FiniteStateModel, t, q, qd, qdd) -> np.ndarray:
+def simulate(model: AeroModel, t, q, qd, qdd) -> np.ndarray:
     """f_model(t) of Eq. (15) for a prescribed motion: the nonmemory part plus the memory part from
     `scipy.signal.lsim` on `model.to_scipy()` (starting from z = 0).  t (L,) uniform, q etc. (L, m)."""
     from scipy import signal

@@ -16,6 +16,7 @@ from importlib import resources
 import numpy as np
 
 from .aerodata import AeroData
+from .model import StateSpaceModel
 
 __all__ = ["table1", "table2", "PrintedTriplet", "errata", "citation", "provenance", "TABLE2_MODELS"]
 
@@ -75,12 +76,14 @@ def table1() -> AeroData:
     )
 
 
-@dataclass(frozen=True)
-class PrintedTriplet:
-    """One of Tables 2a-2d: the diagonal triplet of Eq. (31) as printed.
+@dataclass(frozen=True, eq=False, kw_only=True)
+class PrintedTriplet(StateSpaceModel):
+    """One of Tables 2a-2d: the diagonal triplet of Eq. (31) as printed, with Table 1's A2, A1, A0.
 
     lam (N,), g (N, m) with rows g_i, h (m, N) with columns h_i; a complex entry of the printed
-    table stands for a conjugate pair, and both members are held here.
+    table stands for a conjugate pair, and both members are held here.  As a model (the paper's
+    own) it is the real state space of Eq. (15): a real pole is one state, a pair lambda = a + jb
+    two, with F = [[a, -b], [b, a]], G = [Re g; Im g], H = [2 Re h, -2 Im h].
     """
 
     key: str
@@ -92,8 +95,8 @@ class PrintedTriplet:
     h: np.ndarray
 
     @property
-    def order(self) -> int:
-        return self.lam.size
+    def name(self) -> str:
+        return self.label or f"printed Table {self.key}"
 
     def poles(self) -> np.ndarray:
         return self.lam.copy()
@@ -104,6 +107,24 @@ class PrintedTriplet:
     def markov(self, n: int) -> np.ndarray:
         """h diag(lam)^n g, real: the Markov parameter the printed triplet implies (n = -1: Eq. 28)."""
         return np.real(self.h @ (self.lam[:, None] ** n * self.g))
+
+
+def _real_triplet(lam_p, g_p, h_p):
+    """The real (F, G, H) of printed diagonal entries: one state per real pole, two per complex pair."""
+    blocks_F, rows_G, cols_H = [], [], []
+    for lam_i, g_i, h_i in zip(lam_p, g_p, h_p):
+        if lam_i.imag == 0:
+            blocks_F.append(np.array([[lam_i.real]]))
+            rows_G.append(g_i.real[None])
+            cols_H.append(h_i.real[:, None])
+        else:
+            a, b = lam_i.real, lam_i.imag
+            blocks_F.append(np.array([[a, -b], [b, a]]))
+            rows_G.append(np.vstack([g_i.real, g_i.imag]))
+            cols_H.append(np.column_stack([2 * h_i.real, -2 * h_i.imag]))
+    from scipy.linalg import block_diag
+
+    return block_diag(*blocks_F), np.vstack(rows_G), np.hstack(cols_H)
 
 
 def _complex(pairs) -> np.ndarray:
@@ -129,8 +150,12 @@ def _table2() -> dict:
                 lam.append(np.conj(lam_i))
                 g.append(np.conj(g_i))
                 h.append(np.conj(h_i))
-        out[key] = PrintedTriplet(key, f"Table {key}: {caption}", p, static,
-                                  np.array(lam), np.array(g), np.array(h).T)
+        F, G, H = _real_triplet(lam_p, g_p, h_p)
+        t1 = table1()
+        out[key] = PrintedTriplet(A2=np.array(t1.A2), A1=np.array(t1.A1), A0=np.array(t1.A0), F=F, G=G, H=H,
+                                  mode_names=t1.mode_names, source=f"Miyazawa & Washizu (1983), Table {key} (printed)",
+                                  key=key, caption=f"Table {key}: {caption}", p=p, static=static,
+                                  lam=np.array(lam), g=np.array(g), h=np.array(h).T)
     return out
 
 

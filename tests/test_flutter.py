@@ -37,13 +37,13 @@ def test_pk_root_is_neutral_at_flutter(section, pk):
 
 
 def test_state_space_p2_close_to_pk(section, pk):
-    p2 = section.flutter_state_space(2)
+    p2 = section.flutter_state_space(section.aero_model(2))
     assert p2.speed == pytest.approx(pk.speed, rel=0.03)
     assert p2.speed == pytest.approx(2.2, rel=0.035)
-    static = section.flutter_state_space(2, static=True)
+    static = section.flutter_state_space(section.aero_model(2, static=True))
     assert static.speed == pytest.approx(pk.speed, rel=0.005)
     # Convergence with the order, without the static condition, from below.
-    speeds = [section.flutter_state_space(p).speed for p in (1, 2, 3, 4)]
+    speeds = [section.flutter_state_space(section.aero_model(p)).speed for p in (1, 2, 3, 4)]
     assert all(s < pk.speed for s in speeds) and np.all(np.diff(speeds) > 0)
 
 

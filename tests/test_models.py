@@ -1,0 +1,183 @@
+"""One interface for every model: the Markov realization, ERA, Roger, minimum state and Table 2's
+printed triplets all feed `simulate`, the aeroelastic state equation and the flutter code."""
+
+import warnings
+
+import numpy as np
+import pytest
+
+import aeroworkbook as aw
+from aeroworkbook import approximations as ap
+from aeroworkbook import theodorsen as th
+from aeroworkbook.flutter import TypicalSection
+from aeroworkbook.model import AeroModel, StateSpaceModel
+
+SECTION = dict(a=-0.2, e=-0.1, mu=20.0, r2=6 / 25, sigma=0.4)
+K = np.array([0.0, 0.05, 0.3, 1.0, 4.0])
+
+
+def markov(p=2, static=False):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", aw.IllConditionedWarning)
+        return aw.build_model(aw.paper.table1(), p, static)
+
+
+def airfoil_models():
+    """Every kind of model, of the 2-D section (m = 2), from Theodorsen's exact A(k)."""
+    section = TypicalSection(**SECTION)
+    data = th.airfoil_aero_data(section.a, 4)
+    k_fit = np.logspace(-2, np.log10(2.0), 30)
+    A_fit = th.airfoil_A(k_fit, section.a)
+    markov_model = section.aero_model(2)
+    dt = 0.05
+    t = dt * (np.arange(400) + 0.5)
+    return {
+        "Markov": markov_model,
+        "ERA": ap.era(t, markov_model.response_to_t2(t), markov_model.order, data),
+        "Roger": ap.roger(k_fit, A_fit, [0.1, 0.4]),
+        "minimum state": ap.minimum_state(k_fit, A_fit, [0.1, 0.3], iterations=40),
+    }
+
+
+def all_models():
+    out = {f"airfoil {name}": m for name, m in airfoil_models().items()}
+    out["Table 1, p = 2"] = markov(2)
+    out.update({f"printed Table {key}": t for key, t in aw.paper.table2().items()})
+    return out
+
+
+MODELS = all_models()
+
+
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_every_model_satisfies_the_interface(name):
+    model = MODELS[name]
+    assert isinstance(model, AeroModel) and isinstance(model, StateSpaceModel)
+    m, N = model.m, model.order
+    assert (model.A2.shape, model.F.shape, model.G.shape, model.H.shape) == ((m, m), (N, N), (N, m), (m, N))
+    assert np.isrealobj(model.F) and np.isrealobj(model.G) and np.isrealobj(model.H)
+    poles = model.poles()
+    assert poles.shape == (N,) and isinstance(model.is_stable(), bool)
+    np.testing.assert_allclose(np.sort_complex(poles), np.sort_complex(np.linalg.eigvals(model.F)), atol=1e-10)
+    A = model.frequency_response(K)
+    assert A.shape == (K.size, m, m) and np.iscomplexobj(A)
+    np.testing.assert_allclose(A, model.nonmemory_response(K) + model.memory_response(K))
+    # the memory part is H (jk - F)^-1 G, by a plain solve
+    direct = np.array([model.H @ np.linalg.solve(1j * k * np.eye(N) - model.F, model.G) for k in K])
+    np.testing.assert_allclose(model.memory_response(K), direct, rtol=1e-9, atol=1e-12)
+    ss = model.to_scipy()
+    assert ss.A.shape == (N, N) and ss.B.shape == (N, m) and ss.C.shape == (m, N)
+    assert isinstance(model.name, str) and model.name
+
+
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_every_model_feeds_simulate_and_the_state_equation(name):
+    model = MODELS[name]
+    m = model.m
+    t = np.linspace(0.0, 10.0, 201)
+    q = np.zeros((t.size, m))
+    q[:, 0] = aw.timedomain.smooth_pulse(t, 0, 4.0)
+    qd, qdd = np.zeros_like(q), np.zeros_like(q)
+    qd[:, 0], qdd[:, 0] = aw.timedomain.smooth_pulse(t, 1, 4.0), aw.timedomain.smooth_pulse(t, 2, 4.0)
+    f = aw.simulate(model, t, q, qd, qdd)
+    assert f.shape == (t.size, m) and np.all(np.isfinite(f))
+    # a slow motion sees the quasi-steady force A(0) q
+    A = aw.aeroelastic.state_matrix(model, masses=np.ones(m), k_modes=np.linspace(0.5, 1.0, m), nu=0.01)
+    assert A.shape == (2 * m + model.order,) * 2
+    ev = np.linalg.eigvals(A)
+    assert np.all(np.isfinite(ev))
+
+
+def test_to_control_matches_to_scipy():
+    control = pytest.importorskip("control", reason="python-control is an optional extra: pip install "
+                                                    "'aeroworkbook[control]'")
+    for name, model in MODELS.items():
+        sys = model.to_control()
+        assert isinstance(sys, control.StateSpace), name
+        for k in (0.1, 1.0):
+            np.testing.assert_allclose(np.asarray(sys(1j * k)), model.memory_response([k])[0], rtol=1e-9,
+                                       atol=1e-12, err_msg=name)
+    sys = markov(1).to_control()
+    assert sys.input_labels == ["q[bending]", "q[torsion]", "q[control]"]
+    assert sys.output_labels[0] == "f_memo[bending]"
+
+
+def test_to_control_without_python_control_says_how_to_install(monkeypatch):
+    import builtins
+
+    real = builtins.__import__
+
+    def no_control(name, *args, **kwargs):
+        if name == "control":
+            raise ImportError("No module named 'control'")
+        return real(name, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "__import__", no_control)
+    with pytest.raises(ImportError, match=r"aeroworkbook\[control\]"):
+        markov(1).to_control()
+
+
+def test_printed_triplet_is_the_papers_model():
+    """The real state space of a printed triplet has the printed poles and the Markov parameters
+    h diag(lam)^n g, and Table 1's nonmemory part."""
+    table1 = aw.paper.table1()
+    for key, t in aw.paper.table2().items():
+        for n in range(4):
+            np.testing.assert_allclose(t.H @ np.linalg.matrix_power(t.F, n) @ t.G, t.markov(n), atol=1e-12)
+        jk = 0.3j
+        direct = np.einsum("ai,i,ib->ab", t.h, 1 / (jk - t.lam), t.g)
+        np.testing.assert_allclose(t.memory_response([0.3])[0], direct, atol=1e-12)
+        np.testing.assert_array_equal(t.A0, table1.A0)
+        assert t.is_stable() == (key != "2c")
+
+
+def test_roger_flutter_speed_next_to_the_markov_models():
+    """The typical section: a Roger fit with four states (lags 0.1, 0.4 on Theodorsen's A(k), k <= 2)
+    flutters within 0.1 % of p-k with the exact Theodorsen function; the Markov model with four
+    states (p = 2) is 2.5 % low, with the static condition 0.3 %."""
+    section = TypicalSection(**SECTION)
+    pk = section.flutter_pk().speed
+    k_fit = np.logspace(-2, np.log10(2.0), 30)
+    roger = ap.roger(k_fit, th.airfoil_A(k_fit, section.a), [0.1, 0.4])
+    speeds = {"Roger": section.flutter_state_space(roger).speed,
+              "Markov": section.flutter_state_space(section.aero_model(2)).speed,
+              "Markov, static": section.flutter_state_space(section.aero_model(2, static=True)).speed}
+    assert roger.order == section.aero_model(2).order * 2 == 4
+    assert speeds["Roger"] == pytest.approx(pk, rel=1e-3)
+    assert speeds["Markov"] == pytest.approx(pk, rel=0.03) and speeds["Markov"] < pk
+    assert speeds["Markov, static"] == pytest.approx(pk, rel=0.005)
+
+
+def test_printed_model_and_ours_flutter_alike_on_the_wing():
+    """The paper's own printed Table 2d, on our structure, flutters within 0.1 % of the model we
+    realize from the printed Table 1 (the rounding of Table 1 barely moves a flutter point)."""
+    wing = aw.example.structure()
+    printed = wing.flutter_state_space(aw.paper.table2()["2d"], U_max=10)
+    ours = wing.flutter_state_space(markov(2, static=True), U_max=10)
+    assert printed.speed == pytest.approx(ours.speed, rel=1e-3)
+    assert printed.frequency == pytest.approx(ours.frequency, rel=1e-3)
+
+
+def test_flutter_code_refuses_what_is_not_a_model():
+    section = TypicalSection(**SECTION)
+    with pytest.raises(TypeError, match=r"section.aero_model\(p, static\); got int"):
+        section.flutter_state_space(2)
+    with pytest.raises(ValueError, match="3 coordinates and the structure 2"):
+        section.flutter_state_space(markov(1))
+
+
+def test_era_has_no_made_up_degree():
+    era = MODELS["airfoil ERA"]
+    assert isinstance(era, ap.ERAModel) and not hasattr(era, "p")
+    assert era.name == f"ERA, {era.order} states" and era.hankel_sv[0] > era.hankel_sv[-1]
+
+
+def test_modal_decomposition_is_computed_once(monkeypatch):
+    model = markov(2)
+    model.memory_response(K)
+    calls = []
+    real = np.linalg.eig
+    monkeypatch.setattr(np.linalg, "eig", lambda a: calls.append(1) or real(a))
+    model.memory_response(K)
+    model.frequency_response(K)
+    assert calls == []
