@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["AeroData", "asymptotic_series", "nonmemory_response"]
+__all__ = ["AeroData", "asymptotic_series", "nonmemory_response", "reduced_frequencies"]
 
 
 def _as_matrix(name: str, value, m: int | None) -> np.ndarray:
@@ -29,6 +29,25 @@ def _as_matrix(name: str, value, m: int | None) -> np.ndarray:
         bad = np.argwhere(~np.isfinite(a))[0]
         raise ValueError(f"{name} has a non-finite entry {a[tuple(bad)]} at {tuple(int(i) for i in bad)}")
     return a
+
+
+def _provenance(meta) -> dict:
+    """meta as a plain dict of provenance: str keys, values str, int, float, bool, None or lists/tuples of them."""
+    if not isinstance(meta, Mapping):
+        raise TypeError(f"meta must be a dict of provenance (str -> str or number); got {type(meta).__name__}")
+
+    def plain(value):
+        if value is None or isinstance(value, (str, bool, int, float)):
+            return True
+        return isinstance(value, (tuple, list)) and len(value) <= 64 and all(plain(v) for v in value)
+
+    for key, value in meta.items():
+        if not isinstance(key, str):
+            raise TypeError(f"meta keys must be str; got {key!r}")
+        if not plain(value):
+            raise TypeError(f"meta holds provenance only (str, numbers, short lists of them); meta[{key!r}] is a "
+                            f"{type(value).__name__}: return computed results in a typed result instead")
+    return dict(meta)
 
 
 @dataclass(frozen=True)
@@ -147,26 +166,7 @@ class AeroData:
         return AeroData(**fields)
 
 
-def _provenance(meta) -> dict:
-    """meta as a plain dict of provenance: str keys, values str, int, float, bool, None or lists/tuples of them."""
-    if not isinstance(meta, Mapping):
-        raise TypeError(f"meta must be a dict of provenance (str -> str or number); got {type(meta).__name__}")
-
-    def plain(value):
-        if value is None or isinstance(value, (str, bool, int, float)):
-            return True
-        return isinstance(value, (tuple, list)) and len(value) <= 64 and all(plain(v) for v in value)
-
-    for key, value in meta.items():
-        if not isinstance(key, str):
-            raise TypeError(f"meta keys must be str; got {key!r}")
-        if not plain(value):
-            raise TypeError(f"meta holds provenance only (str, numbers, short lists of them); meta[{key!r}] is a "
-                            f"{type(value).__name__}: return computed results in a typed result instead")
-    return dict(meta)
-
-
-def _reduced_frequencies(k) -> np.ndarray:
+def reduced_frequencies(k) -> np.ndarray:
     k = np.atleast_1d(np.asarray(k, dtype=float))
     if k.ndim != 1:
         raise ValueError(f"k must be a scalar or a 1-D array of reduced frequencies; got shape {k.shape}")
@@ -177,7 +177,7 @@ def _reduced_frequencies(k) -> np.ndarray:
 
 def nonmemory_response(A2, A1, A0, k) -> np.ndarray:
     """-k^2 A2 + jk A1 + A0 for each k: the nonmemory ("0th-order") part of Eqs. (22) and (24)."""
-    k = _reduced_frequencies(k)
+    k = reduced_frequencies(k)
     jk = 1j * k[:, None, None]
     return jk**2 * A2 + jk * A1 + A0
 
@@ -187,7 +187,7 @@ def asymptotic_series(A2, A1, A0, markov, k) -> np.ndarray:
 
     A(k) ~ -k^2 A2 + jk A1 + A0 + sum_n (jk)^-(n+1) Phi^(n)(0+).  k = 0 is not allowed.
     """
-    k = _reduced_frequencies(k)
+    k = reduced_frequencies(k)
     if np.any(k == 0):
         raise ValueError("the asymptotic series (23) diverges at k = 0; pass k > 0")
     out = nonmemory_response(A2, A1, A0, k)
@@ -195,3 +195,26 @@ def asymptotic_series(A2, A1, A0, markov, k) -> np.ndarray:
     for n, phi_n in enumerate(np.asarray(markov, dtype=float)):
         out = out + phi_n / jk ** (n + 1)
     return out
+
+
+def coefficient_names(n_markov: int) -> list:
+    """['A2', 'A1', 'A0', 'Phi^(0)(0+)', ...]: the names of the estimated coefficients, in order."""
+    return ["A2", "A1", "A0"] + [f"Phi^({n})(0+)" for n in range(n_markov)]
+
+
+def relative_errors(estimates, errors) -> np.ndarray:
+    """(n,) the error estimate of each (m, m) coefficient relative to its largest entry; (n, m, m) inputs."""
+    est = np.asarray(estimates, dtype=float)
+    err = np.asarray(errors, dtype=float)
+    scale = np.abs(est).reshape(est.shape[0], -1).max(axis=1)
+    return err.reshape(est.shape[0], -1).max(axis=1) / np.where(scale > 0, scale, 1.0)
+
+
+def markov_support(rel_markov, max_error: float) -> tuple:
+    """(too_large, supported) for the relative errors of Phi^(0)(0+), Phi^(1)(0+), ...:
+    'Phi^(n)(0+) ~e%' for each one above max_error (empty text if none), and how many leading ones
+    are within it."""
+    rel_markov = np.asarray(rel_markov, dtype=float)
+    names = coefficient_names(rel_markov.size)[3:]
+    too_large = ", ".join(f"{nm} ~{e:.0%}" for nm, e in zip(names, rel_markov) if e > max_error)
+    return too_large, int(np.sum(np.cumprod(rel_markov <= max_error)))

@@ -49,7 +49,7 @@ from types import MappingProxyType
 import numpy as np
 from numpy.polynomial import chebyshev as cheb
 
-from .aerodata import AeroData
+from .aerodata import AeroData, coefficient_names, markov_support, relative_errors
 from .gaf import GAFTable
 
 __all__ = ["fit", "AsymptoticFit", "WINDOWS", "DEGREE_OFFSETS", "taylor_at_zero"]
@@ -79,7 +79,7 @@ def taylor_at_zero(u, y, n: int, degree: int, u_max: float, weights=None) -> np.
 
 
 def _names(n_markov: int) -> list:
-    return ["A2", "A1", "A0"] + [f"Phi^({n})(0+)" for n in range(n_markov)]
+    return coefficient_names(n_markov)
 
 
 @dataclass(frozen=True, eq=False)
@@ -211,12 +211,9 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
     est = np.median(stack, axis=0)
     err = 0.5 * (stack.max(axis=0) - stack.min(axis=0))
     names = _names(n_markov)
-    scale = np.abs(est).reshape(n_c, -1).max(axis=1)
-    rel = err.reshape(n_c, -1).max(axis=1) / np.where(scale > 0, scale, 1.0)
-    bad = [(nm, e) for nm, e in zip(names[3:], rel[3:]) if e > max_error]
-    if bad:
-        worst = ", ".join(f"{nm} ~{e:.0%}" for nm, e in bad)
-        supported = int(np.sum(np.cumprod(rel[3:] <= max_error)))
+    rel = relative_errors(est, err)
+    worst, supported = markov_support(rel[3:], max_error)
+    if worst:
         raise ValueError(
             f"the table (k up to {table.k[-1]:g}) does not support {n_markov} Markov parameters: the "
             f"fits disagree by {worst}, above max_error = {max_error:g}. It supports {supported}; "

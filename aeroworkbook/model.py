@@ -14,7 +14,7 @@ import numpy as np
 
 from . import realization as _r
 from . import validation as _v
-from .aerodata import AeroData, _reduced_frequencies, asymptotic_series, nonmemory_response
+from .aerodata import AeroData, asymptotic_series, nonmemory_response, reduced_frequencies
 
 __all__ = ["AeroModel", "StateSpaceModel", "FiniteStateModel", "build_model", "simulate"]
 
@@ -30,18 +30,19 @@ class AeroModel(Protocol):
 
     so that each one feeds `simulate`, `aeroelastic.state_matrix` and the flutter code."""
 
-    A2: np.ndarray
+    A2: np.ndarray          # the nonmemory coefficients of q'', q' and q, (m, m) each
     A1: np.ndarray
     A0: np.ndarray
-    F: np.ndarray
-    G: np.ndarray
-    H: np.ndarray
 
     @property
     def m(self) -> int: ...
 
     @property
     def order(self) -> int: ...
+
+    F: np.ndarray           # the augmented triplet of Eq. (14): (N, N), (N, m), (m, N)
+    G: np.ndarray
+    H: np.ndarray
 
     def poles(self) -> np.ndarray: ...
 
@@ -82,7 +83,7 @@ class StateSpaceModel:
     @property
     def order(self) -> int:
         """N, the dimension of the augmented state z."""
-        return self.F.shape[0]
+        return len(self.F)
 
     @property
     def name(self) -> str:
@@ -180,7 +181,7 @@ class StateSpaceModel:
 
     def memory_response(self, k) -> np.ndarray:
         """H (jk I_N - F)^-1 G, the memory part of Eq. (24), shape (len(k), m, m) complex."""
-        k = _reduced_frequencies(k)
+        k = reduced_frequencies(k)
         if self.order == 0:
             return np.zeros((k.size, self.m, self.m), complex)
         lam, V, cond_V = self._eig

@@ -32,7 +32,7 @@ def harmonic_from_operators(ops: Operators, k) -> np.ndarray:
     if k.ndim != 1 or not np.all(np.isfinite(k)) or np.any(k < 0):
         raise ValueError(f"reduced frequencies must be finite and >= 0; got {k}")
     dt = ops.lattice.dx
-    e, p1, p0 = ops._e, ops._p1, ops._p0
+    e, p1, p0 = ops.slice_te, ops.slice_p1, ops.slice_p0
     ns = ops.lattice.ns
     r = np.arange(1, ops.rows + 1)
     # Wake row r carries the trailing-edge strength of r steps ago: phase exp(-jk r dt).

@@ -116,11 +116,6 @@ class RectangularWing(_Lattice):
         return ("RectangularWing", self.chord, self.semispan, self.nc, self.ns, self.wall)
 
     @property
-    def aspect_ratio(self) -> float:
-        span = 2 * self.semispan if self.wall else self.semispan
-        return span / self.chord
-
-    @property
     def span_weight(self) -> float:
         """Width of one element in the force integrals (Eq. 4 over the wing, y >= 0)."""
         return self.dy

@@ -30,8 +30,8 @@ def response_to_downwash(ops: Operators, w_proj) -> np.ndarray:
         if l > 1:
             # A_wake gamma_wake (A4): wake row r carries g(l - r), Eq. (A5).
             cur -= np.einsum("rpj,rjm->pm", ops.C[: l - 1], g[l - 1:0:-1])
-        g[l] = cur[ops._e]
-        f[l - 1] = cur[ops._p1] + prev[ops._p0]
+        g[l] = cur[ops.slice_te]
+        f[l - 1] = cur[ops.slice_p1] + prev[ops.slice_p0]
         prev = cur
     return f
 

@@ -31,7 +31,7 @@ from types import MappingProxyType
 import numpy as np
 from numpy.polynomial import Chebyshev
 
-from ..aerodata import AeroData
+from ..aerodata import AeroData, coefficient_names, markov_support, relative_errors
 
 __all__ = ["derivatives_at_zero", "richardson", "aero_data", "lattice_result", "LatticeResult", "WINDOWS"]
 
@@ -206,13 +206,10 @@ def lattice_result(lattice, modes, n_markov: int = 4, max_error: float = 0.1, wi
     shapes = {"t": (steps,), "phi": (steps, m, m), "est": (nd, m, m), "err": (nd, m, m), "steady": (m, m)}
     r = cached("aero_data", key, compute, shapes) if cache else compute()
     est, err = r["est"], r["err"]
-    scale = np.abs(est).reshape(est.shape[0], -1).max(axis=1)
-    rel = err.reshape(est.shape[0], -1).max(axis=1) / np.where(scale > 0, scale, 1.0)
-    names = ["A2", "A1", "A0"] + [f"Phi^({n})(0+)" for n in range(n_markov)]
-    bad = [(nm, e) for nm, e in zip(names[3:], rel[3:]) if e > max_error]
-    if bad:
-        worst = ", ".join(f"{nm} ~{e:.0%}" for nm, e in bad)
-        supported = int(np.sum(np.cumprod(rel[3:] <= max_error)))
+    rel = relative_errors(est, err)
+    names = coefficient_names(n_markov)
+    worst, supported = markov_support(rel[3:], max_error)
+    if worst:
         raise ValueError(
             f"the time response on {lattice!r} does not support {n_markov} Markov parameters: estimated "
             f"errors {worst} exceed max_error = {max_error:g}. It supports {supported}; refine the "

@@ -93,17 +93,20 @@ class Operators:
         nc, ns = self.lattice.nc, self.lattice.ns
         return self.K[np.arange(nc) - nc - r + 1 - self.d_min].reshape(nc * ns, ns)
 
-    # Slices of the stacked projections.
+    # Slices of the stacked projections [E; P1; P0] (the rows of Y^T).
     @property
-    def _e(self):
+    def slice_te(self) -> slice:
+        """The rows of Y^T that belong to the trailing-edge selector E."""
         return slice(0, self.lattice.ns)
 
     @property
-    def _p1(self):
+    def slice_p1(self) -> slice:
+        """The rows of Y^T that belong to P1 (the pressure's gamma(l) half)."""
         ns = self.lattice.ns
         return slice(ns, ns + self.m)
 
     @property
-    def _p0(self):
+    def slice_p0(self) -> slice:
+        """The rows of Y^T that belong to P0 (the pressure's gamma(l - 1) half)."""
         ns = self.lattice.ns
         return slice(ns + self.m, ns + 2 * self.m)

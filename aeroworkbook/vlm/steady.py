@@ -17,7 +17,7 @@ def steady_from_operators(ops: Operators) -> np.ndarray:
     as the only coupling, g = (I + E A_wing^-1 S)^-1 E A_wing^-1 w_st, with w_st = dZ/dx (Eq. A7):
     O(ns^3) on top of the factorised wing matrix.
     """
-    e, p1, p0 = ops._e, ops._p1, ops._p0
+    e, p1, p0 = ops.slice_te, ops.slice_p1, ops.slice_p0
     g = np.linalg.solve(np.eye(ops.lattice.ns) + ops.C_strip[e], ops.YZx[e])
     # Steady pressure: gamma(l) = gamma(l - 1), so f = (P1 + P0) gamma.
     return ops.YZx[p1] + ops.YZx[p0] - (ops.C_strip[p1] + ops.C_strip[p0]) @ g
