@@ -8,6 +8,7 @@ notebooks are staged into DIR/src, with three changes made to the copies only:
 * the chapters are the notebooks in the order the start page (00-start) links them, then any
   notebook it does not link, by name (so a new notebook is never left out; the build says so);
 * cells tagged ``solution`` are folded away (closed until the reader opens them);
+* "notebook 03" in the text becomes a link to that chapter;
 * a widget's saved output (which needs a live kernel) becomes a pointer to "Run it yourself".
 
 Sphinx with MyST-NB and the book theme then writes DIR/html. MathJax comes from a Python package
@@ -66,6 +67,22 @@ def fold_solution(cell: dict) -> None:
         cell["source"] = f"{fence}{{solution}}\n{source.rstrip()}\n{fence}\n"
 
 
+PROTECTED = re.compile(r"(```.*?```|`[^`\n]*`|\$\$.*?\$\$|\$[^$\n]*\$|\[[^\]\n]*\]\([^)\s]*\))", re.S)
+MENTION = re.compile(r"\b([Nn]otebooks?)"                                   # "notebook 03", "notebooks 04-05"
+                     r"(\s+\d\d\b(?!-[A-Za-z])(?:(?:\s*,\s*|\s+(?:and|or|to)\s+|\s*[–-]\s*)\d\d\b)*)")
+
+
+def link_mentions(source: str, pages: dict[str, str], this: str) -> str:
+    """'notebook 03' and 'notebooks 04-05' in the text become links to those chapters (not in code or math)."""
+    def numbers(match):
+        linked = re.sub(r"\d\d", lambda n: f"[{n[0]}]({pages[n[0]]}.ipynb)"
+                        if n[0] in pages and pages[n[0]] != this else n[0], match[2])
+        return match[1] + linked
+
+    parts = PROTECTED.split(source)
+    return "".join(part if i % 2 else MENTION.sub(numbers, part) for i, part in enumerate(parts))
+
+
 def widget_outputs_to_note(cell: dict) -> None:
     for out in cell.get("outputs", []):
         data = out.get("data", {})
@@ -77,7 +94,10 @@ def stage_notebook(path: Path, order: list[str]) -> dict:
     name = path.stem
     nb = json.loads(path.read_text(encoding="utf-8"))
     nb["metadata"].pop("widgets", None)    # saved widget state would pull in widget JavaScript
+    pages = {n[:2]: n for n in order if re.match(r"\d\d-", n)}
     for cell in nb["cells"]:
+        if cell["cell_type"] == "markdown":
+            cell["source"] = link_mentions("".join(cell["source"]), pages, name)
         if "solution" in cell.get("metadata", {}).get("tags", []):
             fold_solution(cell)
         widget_outputs_to_note(cell)

@@ -87,7 +87,7 @@ def toy(tmp_path_factory):
     write_notebook(notebooks / "01-toy.ipynb", [
         markdown_cell("# 01 · A toy chapter\n\nThe lift slope\n\n$$\nC_{L\\alpha} = 2\\pi\n\\tag{A6}\n$$\n\n"
                       "back to [the start](00-start.ipynb)."),
-        markdown_cell("## Exercise\n\nWhat is $6 \\times 7$?"),
+        markdown_cell("## Exercise\n\nWhat is $6 \\times 7$? (Notebook 02 does not say; nor does `notebook 02`.)"),
         code_cell("answer = None", "None\n"),
         markdown_cell("The answer is $6 \\times 7 = 42$, as the cell below prints.", tags=["solution"]),
         code_cell("print(6 * 7)", "42\n", tags=["solution", "nbval-ignore-output"]),
@@ -194,6 +194,8 @@ def test_toy_solutions_and_widgets(toy):
     assert "Show the solution" in page
     assert "aw-widget-note" in page and "IntSlider(" not in page
     assert 'href="01-toy.html#exercise"' in (html / "00-start.html").read_text()
+    assert 'Notebook <a class="reference internal" href="02-forgotten.html"' in page   # a mention is a link
+    assert "<code class=\"docutils literal notranslate\"><span class=\"pre\">notebook</span>" in page  # code is not
 
 
 # ---------------------------------------------------------------------------------------- the browser
