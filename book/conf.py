@@ -40,6 +40,8 @@ html_show_sourcelink = False
 html_context = {"default_mode": "light"}   # the theme's light/dark switch starts on light
 html_theme_options = {
     "show_toc_level": 2,
+    "home_page_in_toc": True,            # the start page heads the table of contents
+    "navbar_persistent": [],             # one search field (in the sidebar), no second one in a top bar
     "use_download_button": False,
     "use_fullscreen_button": False,
     "use_repository_button": False,

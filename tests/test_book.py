@@ -104,9 +104,10 @@ def toy(tmp_path_factory):
 
 
 def toc(page: Path) -> list[str]:
-    """The chapters in the sidebar, in order."""
+    """The pages in the sidebar's table of contents, in order (the page itself links as '#')."""
     nav = page.read_text().split("bd-docs-nav", 1)[1].split("</nav>", 1)[0]
-    return re.findall(r'<li class="toctree-l1[^"]*"><a class="reference internal" href="([^"#]+)"', nav)
+    hrefs = re.findall(r'<li class="toctree-l1[^"]*">\s*<a class="(?:current )?reference internal" href="([^"]+)"', nav)
+    return [page.name if h == "#" else h for h in hrefs]
 
 
 def test_reading_order_follows_the_start_page_and_keeps_every_notebook():
@@ -125,13 +126,15 @@ def test_every_notebook_is_a_chapter_in_reading_order(book):
     order, _ = book_build.reading_order(NOTEBOOKS)
     for name in order:
         assert (book / f"{name}.html").is_file(), f"{name}.ipynb has no page in the book"
-    assert toc(book / "00-start.html") == [f"{n}.html" for n in order[1:]] + ["run-it-yourself.html"]
+    chapters = [f"{n}.html" for n in order] + ["run-it-yourself.html"]
+    assert toc(book / "00-start.html") == chapters
+    assert toc(book / "run-it-yourself.html") == chapters
     assert "00-start.html" in (book / "index.html").read_text()
 
 
 def test_a_notebook_missing_from_the_start_page_is_still_a_chapter(toy):
     html, proc = toy
-    assert toc(html / "00-start.html") == ["01-toy.html", "02-forgotten.html", "run-it-yourself.html"]
+    assert toc(html / "00-start.html") == ["00-start.html", "01-toy.html", "02-forgotten.html", "run-it-yourself.html"]
     assert "02-forgotten" in proc.stderr
 
 
