@@ -174,6 +174,9 @@ def era(t, phi, order: int, data, rows: int | None = None):
         raise ValueError(f"ERA needs t (L,) with L >= 5 and phi (L, {m}, {m}) for the {m} modes of data; "
                          f"got t {t.shape} and phi {phi.shape}")
     dt = float(t[1] - t[0])
+    if not (dt > 0 and np.allclose(np.diff(t), dt, rtol=1e-9, atol=0)):
+        raise ValueError(f"ERA needs uniformly spaced, increasing times t; got steps from {np.diff(t).min():.3g} "
+                         f"to {np.diff(t).max():.3g}")
     D3 = (phi[3:] - 3 * phi[2:-1] + 3 * phi[1:-2] - phi[:-3]) / dt**3     # Phi((l - 1) dt), l = 2 ..
     h = D3 * dt                                                         # Markov parameters, n = 1, 2, ...
     rows = rows or (h.shape[0] - 1) // 2

@@ -96,7 +96,8 @@ class PrintedTriplet(StateSpaceModel):
 
     @property
     def name(self) -> str:
-        return self.label or f"printed Table {self.key}"
+        """The printed caption, e.g. 'Table 2a: third-order model without a static condition'."""
+        return self.label or self.caption
 
     def poles(self) -> np.ndarray:
         return self.lam.copy()

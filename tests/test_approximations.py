@@ -62,3 +62,9 @@ def test_bad_inputs():
         ap.roger(k, A[:3], [0.1])
     with pytest.raises(ValueError, match="ERA needs t"):
         ap.era(np.arange(10.0), np.zeros((10, 2, 2)), 3, aw.paper.table1())
+
+
+def test_era_refuses_uneven_times():
+    t = np.cumsum(np.linspace(0.05, 0.1, 40))
+    with pytest.raises(ValueError, match="uniformly spaced"):
+        ap.era(t, np.zeros((40, 2, 2)), 2, aw.theodorsen.airfoil_aero_data(0.0, 4))
