@@ -184,3 +184,12 @@ def test_no_private_name_is_used_across_modules():
                   and not (isinstance(node.value, ast.Name) and node.value.id in ("self", "cls"))):
                 found.append(f"{path.name}:{node.lineno} {ast.unparse(node)}")
     assert not found, found
+
+
+def test_the_readme_layout_names_every_module():
+    readme = (PACKAGE.parent / "README.md").read_text(encoding="utf-8")
+    layout = readme.split("## Layout", 1)[1].split("\n## ", 1)[0]
+    words = set(layout.replace(",", " ").replace("(", " ").replace(")", " ").replace(":", " ").split())
+    missing = [p.stem for p in package_modules()
+               if p.stem not in ("__init__",) and p.stem not in words and f"{p.stem}/" not in words]
+    assert not missing, f"modules missing from the README's layout section: {missing}"
