@@ -67,6 +67,17 @@ def test_recovered_model_matches_the_original(slow_model):
     assert rel(rebuilt.frequency_response(kk), slow_model.frequency_response(kk)) < 1e-4
 
 
+def test_static_condition_from_the_table_steady_value(slow_model):
+    # With A(0) from the table, the static condition (28) makes the rebuilt model exact at k = 0.
+    k = np.linspace(0.0, 50.0, 401)
+    A = slow_model.frequency_response(k)
+    r = asymptotic.fit(k, A, n_markov=4)
+    static = quiet_build(r.data, p=2, static=True)
+    assert rel(static.steady(), A[0].real) < 1e-8
+    given = asymptotic.fit(k[1:], A[1:], n_markov=4, steady=A[0].real)        # A(0) passed separately
+    assert rel(given.data.minus_int_phi, r.data.minus_int_phi) < 1e-10
+
+
 def test_theodorsen_lift_deficiency():
     # C(k) exactly (Hankel functions), k = 0 .. 50: its series coefficients are known exactly
     # (1/2; 1/8, -1/16, 7/128, -19/256, ...; theodorsen.series_coefficients).  Measured with the
