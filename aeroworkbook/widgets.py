@@ -454,10 +454,7 @@ class _Blitter:
             return
         canvas.restore_region(self.background)
         self.panels.draw_dynamic(self.fig)
-        # A whole frame, not a difference to the last one: the front end may drop a frame when the
-        # next arrives before it has loaded (a fast drag), and a later difference would then be wrong.
-        canvas._force_full = True
-        canvas.blit(self.fig.bbox)
+        canvas.blit_whole(self.fig.bbox)
 
 
 def draw_state(state: ExplorerState, fig=None):
@@ -491,13 +488,29 @@ PLACEHOLDER = "The explorer: its controls and live plots appear here when the no
 PANEL_PX = (420, 390)
 
 
+@lru_cache(maxsize=1)
+def _live_canvas_class():
+    from ipympl.backend_nbagg import Canvas
+
+    class LiveCanvas(Canvas):
+        """ipympl's canvas widget, able to send a blitted frame whole."""
+
+        def blit_whole(self, bbox=None):
+            # A whole frame, not a difference to the last one: the front end drops a frame when the
+            # next one arrives before it has loaded (a fast drag), and a later difference would be wrong.
+            self._force_full = True
+            self.blit(bbox)
+
+    return LiveCanvas
+
+
 def _live_figure(width_px: int, height_px: int):
     """A matplotlib Figure on its own ipympl canvas widget (pyplot and the inline backend untouched)."""
-    from ipympl.backend_nbagg import Canvas, FigureManager
+    from ipympl.backend_nbagg import FigureManager
     from matplotlib.figure import Figure
 
     fig = Figure(figsize=(width_px / 100, height_px / 100), dpi=100)
-    canvas = Canvas(fig)
+    canvas = _live_canvas_class()(fig)
     FigureManager(canvas, 0)
     canvas.header_visible = False
     canvas.footer_visible = False
