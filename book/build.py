@@ -108,6 +108,21 @@ def stage_notebook(path: Path, order: list[str]) -> dict:
     return nb
 
 
+COMMAND = re.compile(r"^#\s+(bash workbook\.sh \w+(?: [A-Z]+)*)\s{2,}(\S.*)$", re.M)
+
+
+def workbook_commands() -> list[tuple[str, str]]:
+    """The commands workbook.sh lists in its header, with what each does."""
+    return COMMAND.findall((ROOT / "workbook.sh").read_text(encoding="utf-8"))
+
+
+def run_it_yourself() -> str:
+    """The 'Run it yourself' page, with the table of workbook.sh's commands as the script states them."""
+    table = "| command | what it does |\n|---|---|\n" + "".join(
+        f"| `{cmd}` | {what.replace('|', '/')} |\n" for cmd, what in workbook_commands())
+    return (BOOK / "run-it-yourself.md").read_text(encoding="utf-8").replace("<!-- workbook.sh commands -->", table)
+
+
 def write_if_changed(path: Path, text: str) -> None:
     """Unchanged sources keep their time stamps, so a repeated build only redoes what changed."""
     if not path.exists() or path.read_text(encoding="utf-8") != text:
@@ -124,7 +139,7 @@ def stage(src: Path, notebooks: Path = NOTEBOOKS) -> list[str]:
     for name in order:
         staged = stage_notebook(notebooks / f"{name}.ipynb", order)
         write_if_changed(src / f"{name}.ipynb", json.dumps(staged, indent=1))
-    write_if_changed(src / "run-it-yourself.md", (BOOK / "run-it-yourself.md").read_text(encoding="utf-8"))
+    write_if_changed(src / "run-it-yourself.md", run_it_yourself())
     if (notebooks / "figures").is_dir():      # images that markdown cells may show
         shutil.copytree(notebooks / "figures", src / "figures", dirs_exist_ok=True)
     for old in src.iterdir():                 # a notebook deleted or renamed on main

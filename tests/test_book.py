@@ -132,6 +132,16 @@ def test_every_notebook_is_a_chapter_in_reading_order(book):
     assert "00-start.html" in (book / "index.html").read_text()
 
 
+def test_run_it_yourself_gives_the_quick_start_and_every_command(book):
+    page = (book / "run-it-yourself.html").read_text()
+    commands = book_build.workbook_commands()
+    assert {"lab", "test", "book"} <= {cmd.split()[2] for cmd, _ in commands}
+    for cmd, _ in commands:
+        assert f'<span class="pre">{cmd.split()[-1]}</span>' in page, f"{cmd} is not on 'Run it yourself'"
+    for needed in ("bash workbook.sh lab", "bash workbook.sh test", "environment.yml", "voila"):
+        assert needed in re.sub(r"<[^>]+>", "", page), f"'Run it yourself' does not say {needed}"
+
+
 def test_a_notebook_missing_from_the_start_page_is_still_a_chapter(toy):
     html, proc = toy
     assert toc(html / "00-start.html") == ["00-start.html", "01-toy.html", "02-forgotten.html", "run-it-yourself.html"]
