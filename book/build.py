@@ -3,13 +3,15 @@
     python book/build.py [--out DIR] [--fresh]      (bash workbook.sh book runs this)
 
 Nothing is re-executed: the notebooks' saved outputs are the book's figures and numbers. The
-notebooks are staged into DIR/src, with three changes made to the copies only:
+notebooks are staged into DIR/src, with these changes made to the copies only:
 
 * the chapters are the notebooks in the order the start page (00-start) links them, then any
   notebook it does not link, by name (so a new notebook is never left out; the build says so);
 * cells tagged ``solution`` are folded away (closed until the reader opens them);
 * "notebook 03" in the text becomes a link to that chapter;
 * a widget's saved output (which needs a live kernel) becomes a pointer to "Run it yourself".
+
+"Run it yourself" (book/run-it-yourself.md) gets the table of workbook.sh's commands from the script.
 
 Sphinx with MyST-NB and the book theme then writes DIR/html. MathJax comes from a Python package
 and is copied into the site, so the book opens with no network at all.
