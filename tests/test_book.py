@@ -312,6 +312,8 @@ def check_site(html: Path, browser, screenshot: Path | None = None):
     site = Site(html, browser)
     try:
         seen_ids, links, solutions = {}, set(), 0
+        # The README's picture: the realization's chapter (03), else the first page with display equations.
+        pictured = next((p.name for p in pages(html) if p.name.startswith("03-")), None)
         for path in pages(html):
             rel = path.relative_to(html).as_posix()
             page = site.open(rel)
@@ -329,7 +331,8 @@ def check_site(html: Path, browser, screenshot: Path | None = None):
             seen_ids[rel] = set(report["ids"])
             links.update((rel, link) for link in report["links"])
             solutions += check_solutions(page, rel)
-            if screenshot is not None and rel == "03-augmented-system-and-realization.html":
+            if screenshot is not None and not screenshot.exists() and (
+                    rel == pictured or (pictured is None and page.locator("mjx-container[display='true']").count())):
                 take_screenshot(page, screenshot)
             page.close()
         for rel, link in sorted(links):
@@ -347,7 +350,7 @@ def check_site(html: Path, browser, screenshot: Path | None = None):
 
 
 def take_screenshot(page, path: Path):
-    """The realization's page at its first section (numbered equations), beside the table of contents."""
+    """A chapter at its first section, beside the table of contents."""
     page.locator("article.bd-article section h2").first.evaluate(
         "e => window.scrollBy(0, e.getBoundingClientRect().top - 70)")
     page.screenshot(path=str(path))
