@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import paper
+from .aerodata import AeroData
 from .model import build_model
 from .realization import IllConditionedWarning, max_order
 from .rounding import match_poles
@@ -45,8 +46,16 @@ def wing(grid=GRID):
     """The paper's AR = 6 wing (chord 2, semispan 6, wall at the root) on an nc x ns lattice."""
     from .vlm import RectangularWing
 
-    nc, ns = grid
+    nc, ns = _grid(grid)
     return RectangularWing(chord=2.0, semispan=6.0, nc=nc, ns=ns, wall=True)
+
+
+def _grid(grid) -> tuple:
+    from . import validation
+
+    if isinstance(grid, (str, bytes)) or not hasattr(grid, "__len__") or len(grid) != 2:
+        raise ValueError(f"grid must be a pair (nc, ns) of element counts; got {grid!r:.60}")
+    return tuple(validation.integer(name, n, minimum=1) for name, n in zip(("grid[0] (nc)", "grid[1] (ns)"), grid))
 
 
 def modes() -> list:
@@ -119,6 +128,8 @@ MODEL_SPECS = (("0th order", 0, False), ("3rd order", 1, False), ("6th order", 2
 def models(data) -> dict:
     """The models of the paper's example from `data`: 0th order, the four of Table 2 and, where the
     data hold six Markov parameters, the ninth-order pair (p = 3).  {label: FiniteStateModel}."""
+    if not isinstance(data, AeroData):
+        raise ValueError(f"data must be an AeroData; got {type(data).__name__}")
     out = {}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", IllConditionedWarning)
@@ -271,7 +282,17 @@ TABLE1_NAMES = ("A2", "A1", "A0", "Phi(0)", "Phi'(0+)", "Phi''(0+)", "Phi'''(0+)
 
 
 def _table1_matrices(data):
+    if not isinstance(data, AeroData) or data.m != 3 or data.n_markov < 4 or data.minus_int_phi is None:
+        raise ValueError("Table 1 needs AeroData of the three modes with at least four Markov parameters and "
+                         f"-int Phi dt; got {_describe(data)}")
     return [data.A2, data.A1, data.A0, *data.markov[:4], data.minus_int_phi]
+
+
+def _describe(data) -> str:
+    if not isinstance(data, AeroData):
+        return type(data).__name__
+    return (f"m = {data.m}, {data.n_markov} Markov parameters, "
+            f"{'with' if data.minus_int_phi is not None else 'without'} -int Phi dt")
 
 
 def table1_rows(ours, printed=None) -> list:

@@ -101,11 +101,11 @@ def smooth_pulse(t, derivative: int = 0, duration: float = 8.0) -> np.ndarray:
     A motion that starts from rest: q and its first three derivatives vanish at t = 0 and t = T,
     so the convolutions of Eqs. (8)-(13) need no starting terms.  T = duration, in the time b / V.
     """
-    if derivative not in (0, 1, 2, 3):
-        raise ValueError(f"derivative must be 0, 1, 2 or 3; got {derivative!r}")
-    if not (np.isfinite(duration) and duration > 0):
-        raise ValueError(f"duration must be a positive time; got {duration!r}")
-    t = np.asarray(t, dtype=float)
+    from . import validation
+
+    derivative = validation.integer("derivative", derivative, minimum=0, maximum=3)
+    duration = validation.positive("duration", duration)
+    t = validation.real_array("t", t)
     a = np.pi / duration
     s, c = np.sin(a * t), np.cos(a * t)
     value = (s**4, 4 * a * s**3 * c, 4 * a**2 * (3 * s**2 * c**2 - s**4),

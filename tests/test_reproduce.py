@@ -101,3 +101,21 @@ def test_reproduce_only_writes_the_command_line_outputs():
 
     assert set(reproduce.__all__) == {"FORMATS", "check_out_dir", "output_names", "atomic_write", "write_table1",
                                       "write_table2", "write_figures", "reproduce"}
+
+
+def test_table1_rows_refuses_data_that_do_not_fill_table1():
+    """Issue 13, finding 10: three Markov parameters put -int Phi under the Phi''' label."""
+    short = ex.data().replace(markov=ex.data().markov[:3])
+    with pytest.raises(ValueError, match="at least four Markov parameters"):
+        ex.table1_rows(short)
+    with pytest.raises(ValueError, match="at least four Markov parameters"):
+        ex.table1_text(short)
+
+
+def test_example_refuses_bad_grids_and_data():
+    with pytest.raises(ValueError, match="grid must be a pair"):
+        ex.wing(20)
+    with pytest.raises(ValueError, match=r"grid\[1\] \(ns\)"):
+        ex.wing((20, 0))
+    with pytest.raises(ValueError, match="data must be an AeroData"):
+        ex.models({"A2": 1})
