@@ -3,13 +3,15 @@
     python book/build.py [--out DIR] [--fresh]      (bash workbook.sh book runs this)
 
 Nothing is re-executed: the notebooks' saved outputs are the book's figures and numbers. The
-notebooks are staged into DIR/src, with three changes made to the copies only:
+notebooks are staged into DIR/src, with these changes made to the copies only:
 
 * the chapters are the notebooks in the order the start page (00-start) links them, then any
   notebook it does not link, by name (so a new notebook is never left out; the build says so);
 * cells tagged ``solution`` are folded away (closed until the reader opens them);
 * "notebook 03" in the text becomes a link to that chapter;
 * a widget's saved output (which needs a live kernel) becomes a pointer to "Run it yourself".
+
+"Run it yourself" (book/run-it-yourself.md) gets the table of workbook.sh's commands from the script.
 
 Sphinx with MyST-NB and the book theme then writes DIR/html. MathJax comes from a Python package
 and is copied into the site, so the book opens with no network at all.
@@ -108,6 +110,21 @@ def stage_notebook(path: Path, order: list[str]) -> dict:
     return nb
 
 
+COMMAND = re.compile(r"^#\s+(bash workbook\.sh \w+(?: [A-Z]+)*)\s{2,}(\S.*)$", re.M)
+
+
+def workbook_commands() -> list[tuple[str, str]]:
+    """The commands workbook.sh lists in its header, with what each does."""
+    return COMMAND.findall((ROOT / "workbook.sh").read_text(encoding="utf-8"))
+
+
+def run_it_yourself() -> str:
+    """The 'Run it yourself' page, with the table of workbook.sh's commands as the script states them."""
+    table = "| command | what it does |\n|---|---|\n" + "".join(
+        f"| `{cmd}` | {what.replace('|', '/')} |\n" for cmd, what in workbook_commands())
+    return (BOOK / "run-it-yourself.md").read_text(encoding="utf-8").replace("<!-- workbook.sh commands -->", table)
+
+
 def write_if_changed(path: Path, text: str) -> None:
     """Unchanged sources keep their time stamps, so a repeated build only redoes what changed."""
     if not path.exists() or path.read_text(encoding="utf-8") != text:
@@ -124,7 +141,7 @@ def stage(src: Path, notebooks: Path = NOTEBOOKS) -> list[str]:
     for name in order:
         staged = stage_notebook(notebooks / f"{name}.ipynb", order)
         write_if_changed(src / f"{name}.ipynb", json.dumps(staged, indent=1))
-    write_if_changed(src / "run-it-yourself.md", (BOOK / "run-it-yourself.md").read_text(encoding="utf-8"))
+    write_if_changed(src / "run-it-yourself.md", run_it_yourself())
     if (notebooks / "figures").is_dir():      # images that markdown cells may show
         shutil.copytree(notebooks / "figures", src / "figures", dirs_exist_ok=True)
     for old in src.iterdir():                 # a notebook deleted or renamed on main

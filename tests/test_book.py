@@ -132,6 +132,16 @@ def test_every_notebook_is_a_chapter_in_reading_order(book):
     assert "00-start.html" in (book / "index.html").read_text()
 
 
+def test_run_it_yourself_gives_the_quick_start_and_every_command(book):
+    page = (book / "run-it-yourself.html").read_text()
+    commands = book_build.workbook_commands()
+    assert {"lab", "test", "book"} <= {cmd.split()[2] for cmd, _ in commands}
+    for cmd, _ in commands:
+        assert f'<span class="pre">{cmd.split()[-1]}</span>' in page, f"{cmd} is not on 'Run it yourself'"
+    for needed in ("bash workbook.sh lab", "bash workbook.sh test", "environment.yml", "voila"):
+        assert needed in re.sub(r"<[^>]+>", "", page), f"'Run it yourself' does not say {needed}"
+
+
 def test_a_notebook_missing_from_the_start_page_is_still_a_chapter(toy):
     html, proc = toy
     assert toc(html / "00-start.html") == ["00-start.html", "01-toy.html", "02-forgotten.html", "run-it-yourself.html"]
@@ -302,6 +312,8 @@ def check_site(html: Path, browser, screenshot: Path | None = None):
     site = Site(html, browser)
     try:
         seen_ids, links, solutions = {}, set(), 0
+        # The README's picture: the realization's chapter (03), else the first page with display equations.
+        pictured = next((p.name for p in pages(html) if p.name.startswith("03-")), None)
         for path in pages(html):
             rel = path.relative_to(html).as_posix()
             page = site.open(rel)
@@ -319,7 +331,8 @@ def check_site(html: Path, browser, screenshot: Path | None = None):
             seen_ids[rel] = set(report["ids"])
             links.update((rel, link) for link in report["links"])
             solutions += check_solutions(page, rel)
-            if screenshot is not None and rel == "03-augmented-system-and-realization.html":
+            if screenshot is not None and not screenshot.exists() and (
+                    rel == pictured or (pictured is None and page.locator("mjx-container[display='true']").count())):
                 take_screenshot(page, screenshot)
             page.close()
         for rel, link in sorted(links):
@@ -337,7 +350,7 @@ def check_site(html: Path, browser, screenshot: Path | None = None):
 
 
 def take_screenshot(page, path: Path):
-    """The realization's page at its first section (numbered equations), beside the table of contents."""
+    """A chapter at its first section, beside the table of contents."""
     page.locator("article.bd-article section h2").first.evaluate(
         "e => window.scrollBy(0, e.getBoundingClientRect().top - 70)")
     page.screenshot(path=str(path))
