@@ -19,6 +19,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.linalg import logm
 
+from . import validation as _v
+from .aerodata import AeroData
 from .model import StateSpaceModel
 
 __all__ = ["RationalApproximation", "ERAModel", "roger", "minimum_state", "era"]
@@ -162,23 +164,38 @@ def era(t, phi, order: int, data, rows: int | None = None):
     q = t^2/2 (`vlm.time_response`, or the `t` and `phi` of `vlm.lattice_result`); `data` (an
     AeroData) gives the nonmemory part A2, A1, A0 and the mode names.
 
-    The memory kernel Phi = Phi°''' is sampled at the time step by third differences of Phi°; its
-    samples h_n = Phi(n dt) dt are the Markov parameters of a discrete-time system, realized from
-    their block Hankel matrix (rows x rows blocks) by SVD at `order` states, A_d = exp(F dt).
+    Third differences of Phi° cancel its nonmemory part A2 + A1 t + A0 t^2/2 and leave the memory
+    kernel Phi (the third derivative of Phi°) averaged over three steps:
+    Phi°(t_n+3) - 3 Phi°(t_n+2) + 3 Phi°(t_n+1) - Phi°(t_n) = dt^3 int B(s) Phi(t_n + 3 dt/2 - s) ds,
+    B the quadratic B-spline of unit area on |s| <= 3 dt/2.  Divided by dt^2 they are the Markov
+    parameters h_n = C A_d^n B_d of a discrete-time system, realized from their block Hankel matrix
+    (rows x rows blocks) by SVD at `order` states.  Then F = log(A_d) / dt, H = C, and for a kernel
+    H exp(F t) G the samples give B_d = dt exp(F (t_0 + 3 dt/2)) S G, with S = (sinh(F dt/2) / (F dt/2))^3
+    the B-spline's average; solved for G.  A response with an exponential kernel is thus realized
+    exactly, whatever the time step and the time t_0 of the first sample.
+
     Returns an `ERAModel` with the data's nonmemory part; the choices made are stated in its `source`.
+    ValueError where `order` exceeds the rank of the Hankel matrix, or puts a discrete pole on the
+    negative real axis (which no real continuous-time model of that order has).
     """
-    t = np.asarray(t, dtype=float)
-    phi = np.asarray(phi, dtype=float)
+    from scipy.linalg import expm
+
+    if not isinstance(data, AeroData):
+        raise TypeError(f"data must be an AeroData (it gives the nonmemory part); got {type(data).__name__}")
+    order = _v.integer("order", order, minimum=1)
+    if rows is not None:
+        rows = _v.integer("rows", rows, minimum=1)
+    t = _v.real_vector("t", t)
+    phi = _v.real_array("phi", phi)
     m = data.m
-    if t.ndim != 1 or t.size < 5 or phi.shape != (t.size, m, m):
+    if t.size < 5 or phi.shape != (t.size, m, m):
         raise ValueError(f"ERA needs t (L,) with L >= 5 and phi (L, {m}, {m}) for the {m} modes of data; "
                          f"got t {t.shape} and phi {phi.shape}")
     dt = float(t[1] - t[0])
     if not (dt > 0 and np.allclose(np.diff(t), dt, rtol=1e-9, atol=0)):
         raise ValueError(f"ERA needs uniformly spaced, increasing times t; got steps from {np.diff(t).min():.3g} "
                          f"to {np.diff(t).max():.3g}")
-    D3 = (phi[3:] - 3 * phi[2:-1] + 3 * phi[1:-2] - phi[:-3]) / dt**3     # Phi((l - 1) dt), l = 2 ..
-    h = D3 * dt                                                         # Markov parameters, n = 1, 2, ...
+    h = (phi[3:] - 3 * phi[2:-1] + 3 * phi[1:-2] - phi[:-3]) / dt**2     # about Phi(t_n + 3 dt/2) dt
     rows = rows or (h.shape[0] - 1) // 2
     if rows * m < order or 2 * rows > h.shape[0]:
         raise ValueError(f"order {order} needs a Hankel matrix of at least {order} rows; the response gives "
@@ -186,13 +203,29 @@ def era(t, phi, order: int, data, rows: int | None = None):
     H0 = np.block([[h[r + c] for c in range(rows)] for r in range(rows)])
     H1 = np.block([[h[r + c + 1] for c in range(rows)] for r in range(rows)])
     U, s, Vt = np.linalg.svd(H0)
+    floor = s[0] * H0.shape[0] * np.finfo(float).eps
+    if not s[order - 1] > floor:
+        rank = int(np.sum(s > floor))
+        raise ValueError(f"order {order} exceeds the rank {rank} of the kernel's Hankel matrix (singular values "
+                         f"{np.array2string(s[:order], precision=3)}); use at most {rank} states")
     Ur, Vr, sr = U[:, :order], Vt[:order].T, np.sqrt(s[:order])
     Ad = (Ur.T @ H1 @ Vr) / sr[:, None] / sr[None, :]
     B = (sr[:, None] * Vt[:order])[:, :m]
     C = (Ur * sr[None, :])[:m]
+    z = np.linalg.eigvals(Ad)
+    bad = z[(np.abs(z.imag) <= 1e-12 * np.abs(z)) & (z.real <= 0)]
+    if bad.size:
+        raise ValueError(f"order {order} gives discrete poles z = {np.array2string(bad.real, precision=3)} on the "
+                         "negative real axis (the sampling's Nyquist frequency, or z = 0), which no real "
+                         "continuous-time model of that order has; use fewer states or a finer time step")
     F = np.real(logm(Ad)) / dt
-    # h_n = C Ad^(n-1) B, and Phi(n dt) dt = H exp(F n dt) G dt: B = Ad G dt (h starts at t = dt).
-    G = np.linalg.solve(Ad, B) / dt
+    # S = box^3, box = int_{-1/2}^{1/2} exp(F dt u) du = exp(-F dt/2) phi_1(F dt), phi_1 the top-right
+    # block of expm([[F dt, I], [0, 0]]): no F^-1, no eigenvectors.
+    aug = np.zeros((2 * order, 2 * order))
+    aug[:order, :order] = F * dt
+    aug[:order, order:] = np.eye(order)
+    box = expm(-F * dt / 2) @ expm(aug)[:order, order:]
+    G = np.linalg.solve(np.linalg.matrix_power(box, 3), expm(-F * (t[0] + 1.5 * dt)) @ B) / dt
     return ERAModel(A2=np.array(data.A2), A1=np.array(data.A1), A0=np.array(data.A0), F=F, G=G, H=C,
                     mode_names=data.mode_names, label=f"ERA, {order} states",
                     source=f"ERA on {h.shape[0]} kernel samples, dt = {dt:g}, {rows} x {rows} Hankel blocks, "

@@ -222,12 +222,13 @@ class StateSpaceModel:
         return _r.diagonalize(self.F, self.G, self.H)
 
     def to_scipy(self):
-        """The memory part (14) as a `scipy.signal.StateSpace`, inputs q, outputs f_memo."""
+        """The memory part (14) as a `scipy.signal.StateSpace`, inputs q, outputs f_memo (for the
+        nonmemory model, N = 0, a system with no states whose output is zero)."""
         from scipy import signal
 
-        if self.order == 0:
-            raise ValueError("the nonmemory model (p = 0) has no augmented states; its memory part is zero")
-        return signal.StateSpace(self.F, self.G, self.H, np.zeros((self.m, self.m)))
+        N, m = self.order, self.m
+        return signal.StateSpace(np.reshape(self.F, (N, N)), np.reshape(self.G, (N, m)),
+                                 np.reshape(self.H, (m, N)), np.zeros((m, m)))
 
     def to_control(self):
         """The memory part (14) as a python-control `StateSpace` (inputs q, outputs f_memo, named after
@@ -237,8 +238,6 @@ class StateSpaceModel:
         except ImportError:
             raise ImportError("to_control() needs python-control: pip install 'aeroworkbook[control]' "
                               "(or use to_scipy())") from None
-        if self.order == 0:
-            raise ValueError("the nonmemory model (p = 0) has no augmented states; its memory part is zero")
         # python-control allows no '.' in a signal name ("pitch about x = -0.2")
         names = [n.replace(".", "_") for n in (self.mode_names or [f"mode {i + 1}" for i in range(self.m)])]
         return control.ss(self.F, self.G, self.H, np.zeros((self.m, self.m)),

@@ -40,17 +40,60 @@ def test_minimum_state_fits_a_rank_one_lag_system():
     assert fit.order == 2
 
 
-def test_era_recovers_a_sampled_exponential_kernel():
-    """A model's own t^2/2 response, fed to ERA, gives back its poles."""
+@pytest.mark.parametrize("dt,first", [(0.05, 0.5), (0.2, 0.5), (0.1, 0.0), (0.1, 3.0)])
+def test_era_recovers_a_sampled_exponential_kernel(dt, first):
+    """A model's own t^2/2 response, fed to ERA, gives back the model: its poles and its residues, for any
+    time step and any time of the first sample (t_0 = first * dt; the lattice's is dt / 2)."""
     data = aw.theodorsen.airfoil_aero_data(0.0, 4)
     model = aw.build_model(data, 2, method="svd")
-    dt = 0.05
-    t = dt * (np.arange(400) + 0.5)
+    t = dt * (np.arange(int(20 / dt)) + first)
     fit = ap.era(t, model.response_to_t2(t), model.order, data)
-    np.testing.assert_allclose(np.sort(fit.poles().real), np.sort(model.poles().real), rtol=1e-4)
-    k = np.array([0.1, 1.0])
-    # the residues carry the O(dt^2) error of the third differences that sample the kernel
-    np.testing.assert_allclose(fit.frequency_response(k), model.frequency_response(k), rtol=2e-2, atol=5e-2)
+    np.testing.assert_allclose(np.sort(fit.poles().real), np.sort(model.poles().real), rtol=1e-9)
+    k = np.array([0.0, 0.1, 1.0, 5.0])
+    # exact but for round-off: the third differences' three-step average is undone, not neglected
+    np.testing.assert_allclose(fit.memory_response(k), model.memory_response(k), rtol=1e-8, atol=1e-10)
+    np.testing.assert_allclose(fit.markov(0), model.markov(0), rtol=1e-8)
+
+
+def test_era_on_a_two_state_kernel_refuses_what_the_samples_cannot_give():
+    """Beyond the kernel's two states ERA realizes noise: three states put a discrete pole on the negative
+    real axis, whose logarithm is not real (the old code kept its real part: a made-up pole at -4.4)."""
+    data = aw.theodorsen.airfoil_aero_data(0.0, 4)
+    model = aw.build_model(data, 2, method="svd")
+    t = 0.05 * (np.arange(400) + 0.5)
+    phi = model.response_to_t2(t)
+    with pytest.raises(ValueError, match="negative real axis"):
+        ap.era(t, phi, 3, data)
+    one = aw.AeroData(A2=[[0.0]], A1=[[0.0]], A0=[[1.0]], markov=[[[1.0]]], source="one pole")
+    single = aw.StateSpaceModel(A2=np.zeros((1, 1)), A1=np.zeros((1, 1)), A0=np.ones((1, 1)),
+                                F=-np.ones((1, 1)), G=np.ones((1, 1)), H=np.ones((1, 1)))
+    tt = 0.1 * np.arange(60)
+    with pytest.raises(ValueError, match="negative real axis"):
+        ap.era(tt, single.response_to_t2(tt), 2, one)
+    with pytest.raises(ValueError, match="exceeds the rank 0 .* at most 0 states"):
+        ap.era(tt, np.zeros((tt.size, 1, 1)), 1, one)          # no memory at all
+    fit = ap.era(tt, single.response_to_t2(tt), 1, one)
+    np.testing.assert_allclose(fit.poles(), [-1.0], rtol=1e-9)
+
+
+@pytest.mark.parametrize("order", [0, -1, 2.5, "2", True, None])
+def test_era_refuses_a_bad_order(order):
+    t = 0.1 * np.arange(40)
+    with pytest.raises(ValueError, match="order must be"):
+        ap.era(t, np.zeros((40, 2, 2)), order, aw.theodorsen.airfoil_aero_data(0.0, 4))
+
+
+def test_era_refuses_bad_rows_data_and_samples():
+    t = 0.1 * np.arange(40)
+    data = aw.theodorsen.airfoil_aero_data(0.0, 4)
+    with pytest.raises(ValueError, match="rows must be"):
+        ap.era(t, np.zeros((40, 2, 2)), 2, data, rows=1.5)
+    with pytest.raises(TypeError, match="data must be an AeroData"):
+        ap.era(t, np.zeros((40, 2, 2)), 2, {"A0": 1})
+    phi = np.zeros((40, 2, 2))
+    phi[3, 0, 1] = np.nan
+    with pytest.raises(ValueError, match="phi has a non-finite entry"):
+        ap.era(t, phi, 2, data)
 
 
 def test_bad_inputs():

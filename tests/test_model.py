@@ -34,8 +34,9 @@ def test_p0_is_nonmemory(table1):
     np.testing.assert_allclose(model.frequency_response(k), table1.nonmemory_response(k))
     np.testing.assert_array_equal(model.memory_response(k), 0)
     assert "0th order" in model.name
-    with pytest.raises(ValueError, match="no augmented states"):
-        model.to_scipy()
+    ss = model.to_scipy()          # no states, zero output: the interface holds for N = 0 too
+    assert (ss.A.shape, ss.B.shape, ss.C.shape) == ((0, 0), (0, 3), (3, 0))
+    np.testing.assert_array_equal(ss.D, 0)
 
 
 @pytest.mark.parametrize("p,static", [(1, False), (2, False), (2, True)])

@@ -39,9 +39,26 @@ def airfoil_models():
     }
 
 
+def heave_models():
+    """Every kind of model with one coordinate (m = 1): the section's heave alone."""
+    full = th.airfoil_aero_data(SECTION["a"], 4)
+    data = aw.AeroData(A2=full.A2[:1, :1], A1=full.A1[:1, :1], A0=full.A0[:1, :1], markov=full.markov[:, :1, :1],
+                       minus_int_phi=full.minus_int_phi[:1, :1], mode_names=("heave",), source="heave alone")
+    k_fit = np.logspace(-2, np.log10(2.0), 30)
+    A_fit = th.airfoil_A(k_fit, SECTION["a"])[:, :1, :1]
+    markov_model = aw.build_model(data, 2, method="svd")
+    t = 0.05 * (np.arange(400) + 0.5)
+    return {"Markov": markov_model, "nonmemory": aw.build_model(data, 0),
+            "ERA": ap.era(t, markov_model.response_to_t2(t), 2, data),
+            "Roger": ap.roger(k_fit, A_fit, [0.2]),
+            "minimum state": ap.minimum_state(k_fit, A_fit, [0.2, 0.5], iterations=20)}
+
+
 def all_models():
     out = {f"airfoil {name}": m for name, m in airfoil_models().items()}
+    out.update({f"heave {name}": m for name, m in heave_models().items()})
     out["Table 1, p = 2"] = markov(2)
+    out["Table 1, p = 0"] = markov(0)
     out.update({f"printed Table {key}": t for key, t in aw.paper.table2().items()})
     return out
 
@@ -67,6 +84,9 @@ def test_every_model_satisfies_the_interface(name):
     np.testing.assert_allclose(model.memory_response(K), direct, rtol=1e-9, atol=1e-12)
     ss = model.to_scipy()
     assert ss.A.shape == (N, N) and ss.B.shape == (N, m) and ss.C.shape == (m, N)
+    # it holds the triplet itself (so its response is the memory part checked above), D = 0
+    for got, want in ((ss.A, model.F), (ss.B, model.G), (ss.C, model.H), (ss.D, np.zeros((m, m)))):
+        np.testing.assert_array_equal(got, want)
     assert isinstance(model.name, str) and model.name
 
 
@@ -81,11 +101,31 @@ def test_every_model_feeds_simulate_and_the_state_equation(name):
     qd[:, 0], qdd[:, 0] = aw.timedomain.smooth_pulse(t, 1, 4.0), aw.timedomain.smooth_pulse(t, 2, 4.0)
     f = aw.simulate(model, t, q, qd, qdd)
     assert f.shape == (t.size, m) and np.all(np.isfinite(f))
-    # a slow motion sees the quasi-steady force A(0) q
     A = aw.aeroelastic.state_matrix(model, masses=np.ones(m), k_modes=np.linspace(0.5, 1.0, m), nu=0.01)
     assert A.shape == (2 * m + model.order,) * 2
     ev = np.linalg.eigvals(A)
     assert np.all(np.isfinite(ev))
+    # nu = 0: the structure alone (roots +-j k_i) and the aerodynamic model's own poles
+    A0 = aw.aeroelastic.state_matrix(model, masses=np.ones(m), k_modes=np.linspace(0.5, 1.0, m), nu=0.0)
+    expected = np.concatenate([1j * np.linspace(0.5, 1.0, m), -1j * np.linspace(0.5, 1.0, m), model.poles()])
+    roots = np.linalg.eigvals(A0)
+    assert roots.size == expected.size
+    assert max(np.abs(roots - e).min() for e in expected) < 1e-8 * max(1.0, np.abs(expected).max())
+
+
+@pytest.mark.parametrize("name", sorted(n for n in MODELS if MODELS[n].is_stable()))
+def test_simulate_settles_on_the_frequency_response(name):
+    """q_j = sin(k t): once the start has died out, simulate gives Im(A(k)_:j e^(jkt)) (Eqs. 15 and 24)."""
+    model = MODELS[name]
+    k, j = 0.5, model.m - 1
+    t = np.linspace(0.0, 150.0, 6001)
+    q, qd, qdd = (np.zeros((t.size, model.m)) for _ in range(3))
+    q[:, j], qd[:, j], qdd[:, j] = np.sin(k * t), k * np.cos(k * t), -k**2 * np.sin(k * t)
+    f = aw.simulate(model, t, q, qd, qdd)
+    expected = np.imag(model.frequency_response([k])[0][:, j][None, :] * np.exp(1j * k * t)[:, None])
+    late = t > 120.0            # the slowest pole here (-0.2) has decayed by e^-24
+    scale = np.abs(expected[late]).max()
+    assert np.abs(f[late] - expected[late]).max() < 1e-4 * scale     # lsim's linear interpolation, dt = 0.025
 
 
 def test_to_control_matches_to_scipy():
@@ -94,9 +134,11 @@ def test_to_control_matches_to_scipy():
     for name, model in MODELS.items():
         sys = model.to_control()
         assert isinstance(sys, control.StateSpace), name
-        for k in (0.1, 1.0):
-            np.testing.assert_allclose(np.asarray(sys(1j * k)), model.memory_response([k])[0], rtol=1e-9,
-                                       atol=1e-12, err_msg=name)
+        assert (sys.nstates, sys.ninputs, sys.noutputs) == (model.order, model.m, model.m), name
+        for k in (0.01, 0.1, 1.0, 10.0):
+            expected = model.memory_response([k])[0]
+            np.testing.assert_allclose(np.reshape(sys(1j * k), (model.m, model.m)), expected, rtol=1e-10,
+                                       atol=1e-13 * max(1.0, np.abs(expected).max()), err_msg=name)
     sys = markov(1).to_control()
     assert sys.input_labels == ["q[bending]", "q[torsion]", "q[control]"]
     assert sys.output_labels[0] == "f_memo[bending]"
@@ -146,6 +188,26 @@ def test_roger_flutter_speed_next_to_the_markov_models():
     assert speeds["Roger"] == pytest.approx(pk, rel=1e-3)
     assert speeds["Markov"] == pytest.approx(pk, rel=0.03) and speeds["Markov"] < pk
     assert speeds["Markov, static"] == pytest.approx(pk, rel=0.005)
+
+
+@pytest.mark.parametrize("name", ["Markov", "ERA", "Roger", "minimum state"])
+def test_every_kind_of_model_gives_the_sections_flutter_speed(name):
+    """Each four- or two-state model of the section flutters within 3 % of p-k with Theodorsen's A(k)
+    (U_F = 2.1839): the fits to A(k) (Roger 0.01 %, minimum state 0.2 %) and the Markov realization and
+    ERA of it (2.6 %: two states, no static condition)."""
+    section = TypicalSection(**SECTION)
+    pk = section.flutter_pk()
+    point = section.flutter_state_space(MODELS[f"airfoil {name}"])
+    assert pk.speed == pytest.approx(2.1839, abs=1e-4)
+    assert point.speed == pytest.approx(pk.speed, rel=0.03)
+    assert point.frequency == pytest.approx(pk.frequency, rel=0.05)
+
+
+def test_the_nonmemory_model_feeds_the_flutter_code():
+    """Quasi-steady aerodynamics (N = 0) flutter 8 % below p-k for the section: the memory matters."""
+    section = TypicalSection(**SECTION)
+    point = section.flutter_state_space(section.aero_model(0))
+    assert point.speed == pytest.approx(0.92 * section.flutter_pk().speed, rel=0.01)
 
 
 def test_printed_model_and_ours_flutter_alike_on_the_wing():
