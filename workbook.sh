@@ -4,6 +4,7 @@
 #   bash workbook.sh lab       open JupyterLab on the start page, notebooks/00-start.ipynb
 #   bash workbook.sh test      run every test: ruff, the unit tests and strict nbval on the notebooks
 #   bash workbook.sh execute   re-execute every notebook in place (after a change that moves a number)
+#   bash workbook.sh student DIR   write the student edition to DIR: the notebooks without their solution cells
 #   bash workbook.sh setup     only create or update the environment
 # The environment is (re)installed only when requirements.txt or pyproject.toml change.
 # AEROWORKBOOK_VENV=DIR puts the environment elsewhere.
@@ -76,8 +77,17 @@ case "$cmd" in
         MPLBACKEND=module://matplotlib_inline.backend_inline \
             "$VENV/bin/jupyter" nbconvert --to notebook --execute --inplace \
             --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.kernel_name=python3 "${notebooks[@]}" "$@" ;;
+    student)
+        [ $# -eq 1 ] || die "usage: bash workbook.sh student DIR (the folder for the student edition)"
+        setup
+        mkdir -p "$1"
+        # nbconvert's own tag-based removal: every cell tagged 'solution' goes; the rest, outputs included, stays.
+        "$VENV/bin/jupyter" nbconvert --to notebook --log-level=WARN \
+            --TagRemovePreprocessor.enabled=True --TagRemovePreprocessor.remove_cell_tags=solution \
+            --output-dir "$1" notebooks/[0-9][0-9]-*.ipynb
+        echo "workbook.sh: the student edition is in $1 (run it with the package installed: pip install $(pwd))" >&2 ;;
     *)
-        sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
+        sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
         [ -z "$cmd" ] || die "unknown command '$cmd'"
         exit 2 ;;
 esac

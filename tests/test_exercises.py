@@ -1,101 +1,161 @@
-"""Every self-check accepts the right answer, rejects wrong ones with feedback that names the slip."""
+"""Every exercise in the registry judges like a teacher, and every notebook exercise is in the registry.
 
-import warnings
+For each exercise: the reference answer and the reference rounded to the asked significant figures
+are accepted; the reference perturbed by 10 % (or a wrong choice) is rejected; None asks for an
+answer; garbage (text, the wrong shape) gets a sentence, never an exception.
+"""
+
+import json
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import aeroworkbook as aw
-from aeroworkbook import exercises as ex
+from aeroworkbook.exercises import checking
+
+ROOT = Path(__file__).resolve().parents[1]
+EXERCISES = aw.exercises.registry()
+IDS = [f"{e.notebook[:2]}-{e.name}" for e in EXERCISES]
 
 
-def test_none_asks_for_an_answer():
-    for check in (lambda a: ex.check_markov_count(2, False, a), ex.check_p1_poles, ex.check_static_gain,
-                  ex.check_generalized_mass, ex.check_bending_steady_column, ex.check_added_mass_2d,
-                  lambda a: ex.check_derivative_order(2, a), lambda a: ex.check_series_order(2, True, a),
-                  ex.check_memory_limit, ex.check_steady_force, ex.check_stable_models,
-                  lambda a: ex.check_wake_rows(10, a), ex.check_lift_slope_2d):
-        fb = check(None)
-        assert not fb and "replace None" in repr(fb)
+def rounded(value, digits):
+    """value rounded to `digits` significant figures, entry by entry, as a student writes it (independent
+    of the package's own rounding helper)."""
+    if isinstance(value, complex) or np.iscomplexobj(value):
+        v = np.asarray(value, dtype=complex)
+        return rounded(v.real, digits) + 1j * rounded(v.imag, digits)
+    arr = np.asarray(value, dtype=float)
+    out = np.array([float(f"{x:.{digits}g}") for x in arr.ravel()]).reshape(arr.shape)
+    return float(out) if arr.ndim == 0 else out
 
 
-def test_markov_count():
-    assert ex.check_markov_count(3, False, 6)
-    assert ex.check_markov_count(3, True, 5)
-    assert "without the static condition" in repr(ex.check_markov_count(3, True, 6))
-    assert "one block further" in repr(ex.check_markov_count(3, False, 5))
-    assert not ex.check_markov_count(3, False, "six")
+def is_sentence(message: str) -> bool:
+    return message[:1].isupper() and message.rstrip().endswith((".", "?", "!"))
 
 
-def test_p1_poles():
-    d = aw.paper.table1()
-    F = np.linalg.solve(d.markov[0], d.markov[1])
-    assert ex.check_p1_poles(np.linalg.eigvals(F))
-    assert "Phi'(0+) alone" in repr(ex.check_p1_poles(np.linalg.eigvals(d.markov[1])))
-    assert "reciprocals" in repr(ex.check_p1_poles(1 / np.linalg.eigvals(F)))
-    assert "3 poles" in repr(ex.check_p1_poles([-1.0]))
+@pytest.mark.parametrize("exercise", EXERCISES, ids=IDS)
+def test_reference_and_rounded_reference_are_right(exercise):
+    fb = exercise.check(exercise.answer)
+    assert fb, fb
+    assert repr(fb).startswith("Correct.") and is_sentence(repr(fb))
+    if exercise.digits:
+        fb = exercise.check(rounded(exercise.answer, exercise.digits))
+        assert fb, f"{exercise.name}: the reference to {exercise.digits} figures is rejected: {fb}"
 
 
-def test_static_gain():
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", aw.IllConditionedWarning)
-        m = aw.build_model(aw.paper.table1(), 2, static=True)
-        plain = aw.build_model(aw.paper.table1(), 2)
-    gain = m.H @ np.linalg.solve(m.F, m.G)
-    assert ex.check_static_gain(gain)
-    assert "the sign" in repr(ex.check_static_gain(-gain))
-    assert "without the static condition" in repr(ex.check_static_gain(plain.H @ np.linalg.solve(plain.F, plain.G)))
-    assert "shape" in repr(ex.check_static_gain(1.0))
+@pytest.mark.parametrize("exercise", EXERCISES, ids=IDS)
+def test_wrong_answers_are_rejected_with_a_sentence(exercise):
+    kind, answer = exercise.kind, exercise.answer
+    if isinstance(kind, (checking.Choice, checking.ChoiceSet)):
+        options = list(kind.options)
+        if isinstance(kind, checking.Choice):
+            wrong = [[o for o in options if o != answer][0]]
+        else:
+            wrong = [sorted(set(answer) ^ {options[0]}), sorted(set(options) - set(answer))]
+    elif isinstance(kind, checking.WholeNumber):
+        wrong = [answer + 1, answer - 1, 1.1 * answer]
+    else:
+        wrong = [1.1 * np.asarray(answer) if np.ndim(answer) else 1.1 * answer]
+    for w in wrong:
+        fb = exercise.check(w)
+        assert not fb, f"{exercise.name}: {w!r} accepted"
+        assert repr(fb).startswith("Not yet.") and is_sentence(repr(fb)), repr(fb)
 
 
-def test_structure_checks():
-    assert ex.check_generalized_mass(0.8**3 / 3 * 2.4)
-    assert "squared" in repr(ex.check_generalized_mass(0.8**2 / 2 * 2.4))
-    assert "3.6 <= y <= 6" in repr(ex.check_generalized_mass(0.8**3 / 3 * 6.0))
-    assert ex.check_bending_steady_column([0, 0, 0])
-    assert not ex.check_bending_steady_column([0, 1, 0])
+@pytest.mark.parametrize("exercise", EXERCISES, ids=IDS)
+def test_none_and_garbage_get_clear_messages(exercise):
+    fb = exercise.check(None)
+    assert not fb and repr(fb) == "Not yet. Replace None with your answer and run the cell again."
+    garbage = ["six", object(), [[1.0, 2.0], [3.0]], np.full((7, 7), np.nan), {"a": 1}, float("nan")]
+    if not isinstance(exercise.kind, (checking.Choice, checking.ChoiceSet)):
+        garbage.append(np.zeros(11))
+    for g in garbage:
+        fb = exercise.check(g)
+        assert not fb, f"{exercise.name}: {g!r} accepted"
+        assert is_sentence(repr(fb)) and repr(fb).startswith("Not yet."), repr(fb)
 
 
-def test_time_and_frequency_checks():
-    assert ex.check_added_mass_2d(-2 * np.pi)
-    assert "sign" in repr(ex.check_added_mass_2d(2 * np.pi))
-    assert ex.check_derivative_order(2, 5)
-    assert "third derivative" in repr(ex.check_derivative_order(2, 2))
-    assert ex.check_series_order(2, True, 3) and ex.check_series_order(2, False, 4)
-    assert "takes the place" in repr(ex.check_series_order(2, True, 4))
-    t1 = aw.paper.table1()
-    assert ex.check_memory_limit(t1.markov[0])
-    assert "vanishes" in repr(ex.check_memory_limit(t1.markov[1]))
-    assert "nonmemory" in repr(ex.check_memory_limit(t1.A0))
+def test_teacher_rules_on_numbers():
+    ex = aw.exercises.find("typical_section_nu")     # 1 / (2 pi 40) = 0.0039789, to 3 figures
+    assert ex.check(0.00398) and ex.check(0.003979) and ex.check(np.float64(0.0039789))
+    close = ex.check(0.004)
+    assert not close and close.close and repr(close).startswith("Close: give 3 significant figures.")
+    assert "factor 1/2" in repr(ex.check(1 / (np.pi * 40)))            # the slip, at the same precision
+    assert "factor 1/2" not in repr(ex.check(0.0080))                   # not near the slip: no slip message
+    assert not ex.check(0.00397) and not ex.check(0.00399)              # one unit off in the third figure
+    assert "imaginary" in repr(ex.check(0.00398 + 1j))
 
 
-def test_static_and_lattice_checks():
-    t1 = aw.paper.table1()
-    assert ex.check_steady_force(t1.A0 - t1.minus_int_phi)
-    assert "subtract" in repr(ex.check_steady_force(t1.A0 + t1.minus_int_phi))
-    assert ex.check_stable_models(["2a", "2b", "2d"])
-    assert "2c" in repr(ex.check_stable_models(["2a", "2b", "2c", "2d"]))
-    assert "2d" in repr(ex.check_stable_models(["2a", "2b"]))
-    assert ex.check_wake_rows(10, 9)
-    assert "starting vortex" in repr(ex.check_wake_rows(10, 10))
-    assert ex.check_lift_slope_2d(4 * np.pi)
-    assert "per semichord" in repr(ex.check_lift_slope_2d(2 * np.pi))
+def test_teacher_rules_on_pole_sets_and_matrices():
+    poles = aw.exercises.find("p1_poles")
+    ref = np.asarray(poles.answer)
+    assert poles.check(ref[::-1]) and poles.check(list(np.round(ref, 3)))   # any order; 3 decimals here
+    assert "gave 2" in repr(poles.check(ref[:2]))
+    assert "reciprocals" in repr(poles.check(1 / ref))
+    S1 = aw.exercises.find("hankel_S1")
+    assert "That is S0" in repr(S1.check(aw.realization.hankel(aw.realization.markov_sequence(aw.paper.table1(), 2),
+                                                                 2, shift=0)))
+    assert "shape (3, 3)" in repr(S1.check(np.eye(3)))
+    stable = aw.exercises.find("unstable_settings")
+    assert stable.check([s.upper() for s in stable.answer])                  # case does not matter
+    assert "not one of the options" in repr(stable.check(["p = 4"]))
 
 
-@pytest.fixture(scope="module")
-def example():
-    data = aw.reproduce.example_data()
-    models = aw.reproduce.example_models(data)
-    k = np.logspace(-2, 1, 31)
-    A_ref = aw.vlm.harmonic(aw.reproduce.example_wing(), aw.modes.paper_modes(), k)
-    return models, aw.reproduce.error_table(models, data, k, A_ref)
+def test_checks_are_reachable_by_name():
+    for ex in EXERCISES:
+        check = getattr(aw.exercises, f"check_{ex.name}")
+        assert check(ex.answer)
+    assert len({(e.notebook, e.name) for e in EXERCISES}) == len({e.name for e in EXERCISES}) == len(EXERCISES)
 
 
-def test_example_checks(example):
-    models, rows = example
-    best = min((r for r in rows if r["element"] == "A_12" and r["stable"]), key=lambda r: r["k <= 0.1"])["model"]
-    assert ex.check_best_low_k_model(best, rows, "A_12")
-    assert "unstable" in repr(ex.check_best_low_k_model("3rd order, static condition", rows, "A_12"))
-    assert "smaller number" in repr(ex.check_best_low_k_model("0th order", rows, "A_12"))
-    assert ex.check_smallest_stable_static(6, models)
-    assert "is_stable" in repr(ex.check_smallest_stable_static(3, models))
+def test_every_notebook_has_its_exercises():
+    stems = {p.stem for p in (ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb")} - {"00-start"}
+    counts = {s: sum(e.notebook == s for e in EXERCISES) for s in stems}
+    assert set(e.notebook for e in EXERCISES) <= stems
+    assert all(n >= 2 for n in counts.values()), counts
+
+
+CHECK_CALL = re.compile(r"aw\.exercises\.check_(\w+)\(")
+
+
+def notebook_exercises():
+    found = {}
+    for path in sorted((ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb")):
+        for cell in json.loads(path.read_text())["cells"]:
+            tags = cell.get("metadata", {}).get("tags", [])
+            if cell["cell_type"] == "code" and "exercise" in tags:
+                names = CHECK_CALL.findall("".join(cell["source"]))
+                assert len(names) == 1, f"{path.name}: an exercise cell calls one check: {names}"
+                found.setdefault(path.stem, []).append(names[0])
+    return found
+
+
+def test_notebook_exercise_cells_and_the_registry_agree():
+    in_notebooks = notebook_exercises()
+    in_registry = {}
+    for e in EXERCISES:
+        in_registry.setdefault(e.notebook, []).append(e.name)
+    assert in_notebooks == in_registry
+
+
+def test_each_exercise_is_followed_by_its_hidden_solution():
+    for path in sorted((ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb")):
+        cells = json.loads(path.read_text())["cells"]
+        for i, cell in enumerate(cells):
+            tags = cell.get("metadata", {}).get("tags", [])
+            if "exercise" in tags:
+                out = "".join("".join(o.get("text", "")) for o in cell.get("outputs", []))
+                assert out.startswith("Not yet. Replace None"), f"{path.name} cell {i}: the prompt, not the answer"
+                sol = cells[i + 1]
+                assert "solution" in sol.get("metadata", {}).get("tags", []), f"{path.name} cell {i + 1}"
+                name = CHECK_CALL.findall("".join(cell["source"]))[0]
+                assert f"check_{name}(" in "".join(sol["source"]), f"{path.name} cell {i + 1}"
+                printed = "".join("".join(o.get("text", "")) for o in sol["outputs"]).strip().splitlines()
+                assert printed and printed[-1].startswith("Correct."), f"{path.name} cell {i + 1}: {printed}"
+            if "solution" in tags:
+                jupyter = cell["metadata"].get("jupyter", {})
+                assert jupyter.get("source_hidden") is True, f"{path.name} cell {i}: solution not collapsed"
+                if cell["cell_type"] == "code":
+                    assert jupyter.get("outputs_hidden") is True, f"{path.name} cell {i}: solution output shown"

@@ -1,0 +1,406 @@
+"""How the self-checks judge an answer, the way a teacher marks it.
+
+Every exercise states what it wants: a number to N significant figures, a matrix, a set of poles, a
+whole number or a choice among named options.  `Exercise.check(answer)` returns a `Feedback`, truthy
+when the answer is right, that prints as one or two full sentences:
+
+* right within the asked precision: "Correct. ..." (a number is right when it lies within 3/4 of a
+  unit in its N-th significant figure of the reference; a matrix when every entry does, the unit
+  taken from the largest entry; a pole set when every pole does, matched in any order);
+* right, but given with fewer figures than asked: "Close: give N significant figures. ...";
+* equal, within the same precision, to a known slip: "Not yet. <what that slip is>";
+* anything else: "Not yet. <a hint>";
+* None, text, the wrong shape, NaN: "Not yet. <what to give instead>", never an exception.
+
+The references are computed by the package when first asked for (`Exercise.answer`), never typed in.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+
+__all__ = ["Feedback", "Exercise", "Number", "Array", "PoleSet", "WholeNumber", "Choice", "ChoiceSet",
+           "round_sig"]
+
+#: A number agrees with the reference to N figures when it is within this many units of the N-th figure.
+AGREEMENT = 0.75
+
+
+class Feedback:
+    """The verdict on one answer: truthy if right; prints as its message."""
+
+    def __init__(self, ok: bool, message: str, close: bool = False):
+        self.ok = bool(ok)
+        self.close = bool(close)
+        self.message = message
+
+    def __bool__(self) -> bool:
+        return self.ok
+
+    def __repr__(self) -> str:
+        return self.message
+
+    __str__ = __repr__
+
+
+def _sentence(text: str) -> str:
+    """A full sentence: a leading English word capitalised (a leading symbol such as m_3 or k is kept)."""
+    text = text.strip()
+    words = text.split(" ", 2)
+    symbol = len(words) > 1 and words[1] in ("=", "<", ">", "<=", ">=")     # "nu = ...", "p = 1, ..."
+    if len(words[0]) > 1 and words[0].isalpha() and words[0].islower() and not symbol:
+        text = text[:1].upper() + text[1:]
+    return text if text.endswith((".", "?", "!")) else text + "."
+
+
+def right(text: str = "") -> Feedback:
+    return Feedback(True, "Correct. " + _sentence(text) if text else "Correct.")
+
+
+def not_yet(text: str) -> Feedback:
+    return Feedback(False, "Not yet. " + _sentence(text))
+
+
+MISSING = "Replace None with your answer and run the cell again."
+
+
+def round_sig(x, digits: int):
+    """x rounded to `digits` significant figures, entry by entry (real and imaginary parts apart)."""
+    x = np.asarray(x)
+    if np.iscomplexobj(x):
+        return round_sig(x.real, digits) + 1j * round_sig(x.imag, digits)
+    x = x.astype(float)
+    with np.errstate(divide="ignore"):
+        mag = np.where(x == 0, 0, np.floor(np.log10(np.abs(np.where(x == 0, 1, x)))))
+    scale = 10.0 ** (digits - 1 - mag)
+    return np.round(x * scale) / scale
+
+
+def _unit(magnitude, digits: int):
+    """One unit in the `digits`-th significant figure of `magnitude` (array-wise)."""
+    magnitude = np.maximum(np.abs(magnitude), np.finfo(float).tiny)
+    return 10.0 ** (np.floor(np.log10(magnitude)) - digits + 1)
+
+
+def _figures(n: int) -> str:
+    return f"{n} significant figure{'s' if n != 1 else ''}"
+
+
+class Kind:
+    """How one kind of answer is read and compared; subclasses below."""
+
+    digits: int | None = None
+
+    def describe(self) -> str:
+        raise NotImplementedError
+
+    def parse(self, answer):
+        """The answer as a value to compare, or a Feedback saying what to give instead."""
+        raise NotImplementedError
+
+    def agrees(self, value, reference, digits) -> bool:
+        raise NotImplementedError
+
+    def few_figures(self, value) -> bool:
+        """True if the answer is written with fewer significant figures than asked."""
+        return False
+
+    def normalise(self, reference):
+        return reference
+
+
+@dataclass
+class Number(Kind):
+    """A real number, to `digits` significant figures."""
+
+    digits: int = 3
+
+    def describe(self) -> str:
+        return f"a number to {_figures(self.digits)}"
+
+    def parse(self, answer):
+        if isinstance(answer, (bool, np.bool_)):
+            return not_yet(f"give a number, not {answer}")
+        if isinstance(answer, str):
+            return not_yet(f"give a number, not the text {answer!r}")
+        try:
+            arr = np.asarray(answer)
+        except Exception:
+            return not_yet(f"give a number; got {type(answer).__name__}")
+        if arr.ndim != 0:
+            return not_yet(f"give one number, not an array of shape {arr.shape}")
+        try:
+            value = complex(arr.item())
+        except (TypeError, ValueError):
+            return not_yet(f"give a number; got {answer!r}")
+        if not (math.isfinite(value.real) and math.isfinite(value.imag)):
+            return not_yet(f"give a finite number; got {answer!r}")
+        if abs(value.imag) > 1e-12 * max(1.0, abs(value.real)):
+            return not_yet(f"give a real number; yours, {answer!r}, has an imaginary part")
+        return value.real
+
+    def agrees(self, value, reference, digits) -> bool:
+        return abs(value - reference) <= AGREEMENT * _unit(reference, digits)
+
+    def few_figures(self, value) -> bool:
+        return self.digits > 1 and bool(np.isclose(value, round_sig(value, self.digits - 1), rtol=1e-12, atol=0))
+
+
+@dataclass
+class Array(Kind):
+    """A vector or matrix of `shape`, every entry to `digits` significant figures of the largest entry.
+
+    complex_ok: whether complex entries are expected (A(k), say); their real and imaginary parts are
+    judged apart, each to the same unit.
+    """
+
+    shape: tuple
+    digits: int = 3
+    complex_ok: bool = False
+
+    def describe(self) -> str:
+        what = "a complex number" if self.shape == () else (
+            "a vector" if len(self.shape) == 1 else "a matrix") + f" of shape {self.shape}"
+        return f"{what}, to {_figures(self.digits)}"
+
+    def _noun(self) -> str:
+        if self.shape == ():
+            return "one complex number"
+        if len(self.shape) == 1:
+            return f"{self.shape[0]} numbers (a list or a 1-D array)"
+        return f"a {' x '.join(map(str, self.shape))} matrix"
+
+    def parse(self, answer):
+        if isinstance(answer, str):
+            return not_yet(f"give {self._noun()}, not the text {answer!r}")
+        try:
+            arr = np.asarray(answer, dtype=complex if self.complex_ok else float)
+        except (TypeError, ValueError):
+            if not self.complex_ok:
+                try:
+                    np.asarray(answer, dtype=complex)
+                    return not_yet(f"give real numbers: {self._noun()} without imaginary parts")
+                except (TypeError, ValueError):
+                    pass
+            return not_yet(f"give {self._noun()} of numbers; could not read {answer!r} as numbers")
+        if arr.shape != tuple(self.shape):
+            return not_yet(f"give {self._noun()}; yours has shape {arr.shape}")
+        if not np.all(np.isfinite(arr)):
+            return not_yet("your answer contains NaN or infinity: give finite numbers")
+        return arr
+
+    def _unit(self, reference, digits):
+        return _unit(np.abs(reference).max(), digits)
+
+    def agrees(self, value, reference, digits) -> bool:
+        diff = np.asarray(value) - np.asarray(reference)
+        tol = AGREEMENT * self._unit(reference, digits)
+        return bool(np.all(np.abs(diff.real) <= tol) and np.all(np.abs(diff.imag) <= tol))
+
+    def few_figures(self, value) -> bool:
+        return self.digits > 1 and bool(np.allclose(value, round_sig(value, self.digits - 1), rtol=1e-12, atol=0))
+
+    def normalise(self, reference):
+        return np.asarray(reference, dtype=complex if self.complex_ok else float)
+
+
+@dataclass
+class PoleSet(Kind):
+    """n poles (complex numbers, in any order; a complex pair is two poles), each to `digits` figures.
+
+    Each pole is matched with the nearest reference pole (one to one); its real and imaginary parts
+    must each lie within the agreement of the N-th significant figure of that pole's modulus.
+    """
+
+    n: int
+    digits: int = 3
+
+    def describe(self) -> str:
+        return f"{self.n} poles in any order, each to {_figures(self.digits)}"
+
+    def parse(self, answer):
+        if isinstance(answer, str):
+            return not_yet(f"give the {self.n} poles as a list or array of numbers, not the text {answer!r}")
+        try:
+            arr = np.asarray(answer, dtype=complex)
+        except (TypeError, ValueError):
+            return not_yet(f"give the {self.n} poles as a list or array of numbers; could not read {answer!r}")
+        arr = arr.ravel()
+        if arr.size != self.n:
+            return not_yet(f"give all {self.n} poles (a complex pair counts as two); you gave {arr.size}")
+        if not np.all(np.isfinite(arr)):
+            return not_yet("your poles contain NaN or infinity: give finite numbers")
+        return arr
+
+    def _matched(self, value, reference):
+        from scipy.optimize import linear_sum_assignment
+
+        cost = np.abs(np.asarray(value)[:, None] - np.asarray(reference)[None, :])
+        rows, cols = linear_sum_assignment(cost)
+        return np.asarray(value)[rows], np.asarray(reference)[cols]
+
+    def agrees(self, value, reference, digits) -> bool:
+        value = np.asarray(value, dtype=complex)
+        reference = np.asarray(reference, dtype=complex)
+        if value.size != reference.size:
+            return False
+        v, r = self._matched(value, reference)
+        tol = AGREEMENT * _unit(np.abs(r), digits)
+        return bool(np.all(np.abs((v - r).real) <= tol) and np.all(np.abs((v - r).imag) <= tol))
+
+    def few_figures(self, value) -> bool:
+        return self.digits > 1 and bool(np.allclose(value, round_sig(value, self.digits - 1), rtol=1e-12, atol=0))
+
+    def normalise(self, reference):
+        return np.sort_complex(np.asarray(reference, dtype=complex).ravel())
+
+
+@dataclass
+class WholeNumber(Kind):
+    """A whole number (an int, or a float with no fractional part)."""
+
+    def describe(self) -> str:
+        return "a whole number"
+
+    def parse(self, answer):
+        if isinstance(answer, (bool, np.bool_)):
+            return not_yet(f"give a whole number, not {answer}")
+        if isinstance(answer, str):
+            return not_yet(f"give a whole number, not the text {answer!r}")
+        try:
+            arr = np.asarray(answer)
+            if arr.ndim != 0:
+                return not_yet(f"give one whole number, not an array of shape {arr.shape}")
+            value = float(arr.item())
+        except (TypeError, ValueError):
+            return not_yet(f"give a whole number; got {answer!r}")
+        if not math.isfinite(value) or value != round(value):
+            return not_yet(f"give a whole number; {answer!r} is not one")
+        return int(round(value))
+
+    def agrees(self, value, reference, digits) -> bool:
+        return value == reference
+
+
+def _key(text) -> str:
+    return " ".join(str(text).lower().replace("table", " ").split())
+
+
+@dataclass
+class Choice(Kind):
+    """One of `options` (text; case and spacing do not matter)."""
+
+    options: tuple
+
+    def describe(self) -> str:
+        return "one of " + ", ".join(repr(o) for o in self.options)
+
+    def parse(self, answer):
+        if not isinstance(answer, str):
+            return not_yet(f"give one of {', '.join(repr(o) for o in self.options)} (as text); got {answer!r}")
+        for option in self.options:
+            if _key(option) == _key(answer):
+                return option
+        return not_yet(f"{answer!r} is not one of the options: {', '.join(repr(o) for o in self.options)}")
+
+    def agrees(self, value, reference, digits) -> bool:
+        return value == reference
+
+
+@dataclass
+class ChoiceSet(Kind):
+    """A set of `options` (a list of text, in any order; an empty list if none applies)."""
+
+    options: tuple
+
+    def describe(self) -> str:
+        return "a list of some of " + ", ".join(repr(o) for o in self.options)
+
+    def parse(self, answer):
+        if isinstance(answer, str):
+            answer = [answer]
+        try:
+            items = list(answer)
+        except TypeError:
+            return not_yet(f"give a list of some of {', '.join(repr(o) for o in self.options)}; got {answer!r}")
+        chosen = set()
+        for item in items:
+            match = [o for o in self.options if isinstance(item, str) and _key(o) == _key(item)]
+            if not match:
+                return not_yet(f"{item!r} is not one of the options: {', '.join(repr(o) for o in self.options)}")
+            chosen.add(match[0])
+        return frozenset(chosen)
+
+    def agrees(self, value, reference, digits) -> bool:
+        return value == frozenset(reference)
+
+    def normalise(self, reference):
+        return frozenset(reference)
+
+
+@dataclass(eq=False)
+class Exercise:
+    """One exercise of a notebook: its self-check and its reference answer.
+
+    notebook: the notebook's file stem; name: the exercise's name (its check is
+    `aw.exercises.check_<name>`); kind: what is asked (Number, Array, PoleSet, ...);
+    reference: computes the answer with the package; slips: computes [(value, what that slip is)];
+    explain: the sentence that follows "Correct." (a function of the reference); hint: what to do.
+    """
+
+    notebook: str
+    name: str
+    question: str
+    kind: Kind
+    reference: Callable[[], object]
+    explain: Callable[[object], str]
+    hint: str
+    slips: Callable[[], Iterable] = field(default=lambda: ())
+
+    @property
+    def digits(self) -> int | None:
+        return self.kind.digits
+
+    @cached_property
+    def answer(self):
+        """The reference answer, as a student would enter it (full precision)."""
+        value = self.kind.normalise(self.reference())
+        if isinstance(value, frozenset):
+            return sorted(value)
+        if isinstance(value, np.ndarray) and value.ndim == 0:
+            return complex(value)
+        return value
+
+    def check(self, answer) -> Feedback:
+        """Judge `answer`: a truthy Feedback when right, otherwise one that says what to do."""
+        if answer is None:
+            return Feedback(False, "Not yet. " + MISSING)
+        value = self.kind.parse(answer)
+        if isinstance(value, Feedback):
+            return value
+        ref = self.kind.normalise(self.reference())
+        digits = self.kind.digits
+        if self.kind.agrees(value, ref, digits):
+            return right(self.explain(ref))
+        near = bool(digits and digits > 1 and self.kind.agrees(value, ref, digits - 1))
+        if near and self.kind.few_figures(value):
+            return Feedback(False, f"Close: give {_figures(digits)}. Yours has fewer, and agrees so far.", close=True)
+        for slip, message in self.slips():
+            slip = self.kind.normalise(slip)
+            if self.kind.agrees(value, slip, digits):
+                return not_yet(message)
+        if near:
+            return not_yet(f"this agrees with the answer to {_figures(digits - 1)}, but {digits} are asked: "
+                           + self.hint[:1].lower() + self.hint[1:])
+        return not_yet(self.hint)
+
+    def __call__(self, answer) -> Feedback:
+        return self.check(answer)
+
+    def __repr__(self) -> str:
+        return f"Exercise({self.notebook!r}, {self.name!r}: {self.kind.describe()})"

@@ -1,0 +1,110 @@
+"""Exercises of notebook 11: the competing approximations, and the time domain."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+from .checking import Exercise, Number
+from .realization import _build
+
+NOTEBOOK = "11-competing-approximations-and-time-domain"
+
+LAGS = (0.2, 0.6)
+
+
+@lru_cache(maxsize=1)
+def _example():
+    from ..modes import paper_modes
+    from ..reproduce import example_data, example_wing
+
+    return example_wing(), paper_modes(), example_data()
+
+
+@lru_cache(maxsize=1)
+def _roger_steady():
+    from ..approximations import roger
+    from ..vlm import harmonic
+
+    wing, modes, data = _example()
+    k_fit = np.logspace(-2, np.log10(2.0), 20)
+    fit = roger(k_fit, harmonic(wing, modes, k_fit), list(LAGS))
+    target = data.steady()
+    scale = np.abs(target).max()
+    at_zero = fit.frequency_response(np.array([0.0]))[0]
+    plain = _build(data, 2)
+    return (np.abs(at_zero - target).max() / scale, np.abs(plain.steady() - target).max() / scale,
+            np.abs(at_zero - target).max())
+
+
+roger_steady_error = Exercise(
+    NOTEBOOK, "roger_steady_error",
+    "How far the Roger fit (lags 0.2, 0.6, 20 frequencies 0.01 <= k <= 2) is from the steady force A0 + int Phi dt "
+    "of our lattice at k = 0: the largest entry of |A_Roger(0) - data.steady()| over the largest |data.steady()|, "
+    "to 2 significant figures (a fraction).",
+    Number(2), lambda: float(_roger_steady()[0]),
+    lambda ref: (f"{ref:.2g}, that is {ref:.2%}: a least-squares fit is close at k = 0 only as far as its lowest "
+                 f"frequency allows; the Markov model with the static condition is exact there by construction, "
+                 f"without it off by {_roger_steady()[1]:.2%}"),
+    "evaluate the fit at k = 0 with candidates['Roger, lags 0.2, 0.6'].frequency_response(np.array([0.0]))[0], "
+    "subtract data.steady(), and divide the largest |entry| by np.abs(data.steady()).max()",
+    lambda: [(_roger_steady()[0] * 100, "give a fraction, not a percentage: 0.01 for 1 %"),
+             (_roger_steady()[2], "divide by the largest |entry| of data.steady(): the question asks for a relative "
+                                  "error"),
+             (_roger_steady()[1], "that is the sixth-order Markov model without the static condition")],
+)
+
+T_FAST = 4.0
+
+
+def _pulse(t, d=0, T=T_FAST):
+    a = np.pi / T
+    s, c = np.sin(a * t), np.cos(a * t)
+    v = [s**4, 4 * a * s**3 * c, 4 * a**2 * (3 * s**2 * c**2 - s**4)][d]
+    return np.where((t >= 0) & (t <= T), v, 0.0)
+
+
+@lru_cache(maxsize=1)
+def _fast_pulse():
+    from ..model import simulate
+    from ..vlm import motion_response
+
+    wing, modes, data = _example()
+    L, dt = 200, wing.dx
+    tl = dt * np.arange(1, L + 1)
+    q, qd = np.zeros((L, 3)), np.zeros((L, 3))
+    q[:, 2], qd[:, 2] = _pulse(tl), _pulse(tl, 1)
+    _, f_lattice = motion_response(wing, modes, q, qd)
+    ts = 0.5 * dt * np.arange(2 * L + 1)
+    Q, Qd, Qdd = (np.zeros((ts.size, 3)) for _ in range(3))
+    Q[:, 2], Qd[:, 2], Qdd[:, 2] = _pulse(ts), _pulse(ts, 1), _pulse(ts, 2)
+    errors = {}
+    for p in (0, 1, 2):
+        f = simulate(_build(data, p), ts, Q, Qd, Qdd)[1::2]
+        errors[p] = np.abs(f - f_lattice).max(axis=0) / np.abs(f_lattice).max(axis=0)
+    return errors
+
+
+fast_pulse_error = Exercise(
+    NOTEBOOK, "fast_pulse_error",
+    f"For the flap pulse twice as fast (T = {T_FAST:g}, same shape), the third-order model's largest error in the "
+    "torsion force against the lattice, relative to that force's peak, to 2 significant figures (a fraction).",
+    Number(2), lambda: float(_fast_pulse()[1][1]),
+    lambda ref: (f"{ref:.2g}, that is {ref:.1%} (nonmemory part alone: {_fast_pulse()[0][1]:.1%}): a faster motion "
+                 "is carried more by the nonmemory terms, which the model keeps exactly, so the memory's error "
+                 "weighs less"),
+    "rerun section 2's cells with pulse(t, d, T=4.0) in place of T = 8 (both for the lattice and for aw.simulate), "
+    "and take the torsion column, index 1",
+    lambda: [(_fast_pulse()[1][1] * 100, "give a fraction, not a percentage: 0.01 for 1 %"),
+             (_fast_pulse()[0][1], "that is the nonmemory (0th-order) model; the question asks for p = 1"),
+             (_fast_pulse()[2][1], "that is the sixth-order model; the question asks for p = 1"),
+             (_fast_pulse()[1][2], "that is the control-mode force, index 2; torsion is index 1")],
+)
+
+EXERCISES = [roger_steady_error, fast_pulse_error]
+
+check_roger_steady_error = roger_steady_error.check
+check_fast_pulse_error = fast_pulse_error.check
+
+__all__ = ["NOTEBOOK", "EXERCISES", "check_roger_steady_error", "check_fast_pulse_error"]

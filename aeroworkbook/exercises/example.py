@@ -1,0 +1,99 @@
+"""Exercises of notebook 07: reproducing the example, Tables 1-2 and Figs. 2-6."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+from .checking import Exercise, Number
+from .realization import _build
+
+NOTEBOOK = "07-reproducing-the-example"
+
+COARSE, FINE = (20, 30), (40, 60)
+
+
+@lru_cache(maxsize=2)
+def _grid_data(grid):
+    from ..modes import paper_modes
+    from ..reproduce import example_wing
+    from ..vlm import aero_data
+
+    return aero_data(example_wing(grid), paper_modes(), n_markov=4)
+
+
+def _richardson_A2():
+    return float(2 * _grid_data(FINE).A2[0, 0] - _grid_data(COARSE).A2[0, 0])
+
+
+def _richardson_slips():
+    from .. import paper
+
+    fine, coarse = _grid_data(FINE).A2[0, 0], _grid_data(COARSE).A2[0, 0]
+    return [((fine + coarse) / 2, "that is the mean of the two grids; a first-order error extrapolates as "
+                                  "2 A(fine) - A(coarse)"),
+            (2 * coarse - fine, "that extrapolates the wrong way: 2 A(fine) - A(coarse)"),
+            (paper.table1().A2[0, 0], "that is the printed Table 1's value; extrapolate our lattice's")]
+
+
+def _richardson_text(ref):
+    from .. import paper
+
+    printed, fine = paper.table1().A2[0, 0], _grid_data(FINE).A2[0, 0]
+    way = "toward" if abs(ref - printed) < abs(fine - printed) else "away from"
+    return (f"2 A2_11(40 x 60) - A2_11(20 x 30) = {ref:.4f}; the printed Table 1 has {printed:.4f}, so the "
+            f"extrapolation moves our value {way} the paper's")
+
+
+richardson_A2 = Exercise(
+    NOTEBOOK, "richardson_A2",
+    "A2_11 extrapolated from the 20 x 30 and 40 x 60 lattices, assuming an error proportional to the element size, "
+    "to 3 significant figures.",
+    Number(3), _richardson_A2,
+    lambda ref: _richardson_text(ref),
+    "halving both element sizes halves a first-order error: A(0) = 2 A(fine) - A(coarse), with A2 from "
+    "vlm.aero_data(rep.example_wing((40, 60)), modes, n_markov=4)",
+    _richardson_slips,
+)
+
+K_LOW = np.logspace(-2, -1, 21)
+
+
+@lru_cache(maxsize=1)
+def _low_k():
+    from ..modes import paper_modes
+    from ..reproduce import example_data, example_wing
+    from ..vlm import harmonic
+
+    data = example_data()
+    A_ref = harmonic(example_wing(), paper_modes(), K_LOW)[:, 0, 1]
+    errors = {}
+    for p, static in ((2, True), (2, False), (1, False)):
+        A = _build(data, p, static).frequency_response(K_LOW)[:, 0, 1]
+        errors[(p, static)] = (np.abs(A - A_ref).max() / np.abs(A_ref).max(), np.abs((A - A_ref) / A_ref).max())
+    return errors
+
+
+low_k_error = Exercise(
+    NOTEBOOK, "low_k_error",
+    "The largest error of A_12 of the sixth-order model with the static condition (our lattice data) against the "
+    "vortex method on k = np.logspace(-2, -1, 21), relative to the largest |A_12| there, to 2 significant figures "
+    "(as a fraction, 0.01 for 1 %).",
+    Number(2), lambda: float(_low_k()[(2, True)][0]),
+    lambda ref: (f"{ref:.2g}, that is {ref:.1%}: the error table's 'k <= 0.1' column for this model and element, "
+                 "on a finer grid of k"),
+    "A = aw.build_model(data, 2, static=True).frequency_response(k)[:, 0, 1] and A_ref = vlm.harmonic(...)[:, 0, 1]; "
+    "then np.abs(A - A_ref).max() / np.abs(A_ref).max()",
+    lambda: [(_low_k()[(2, True)][0] * 100, "give a fraction, not a percentage: 0.01 for 1 %"),
+             (_low_k()[(2, False)][0], "that is the model without the static condition"),
+             (_low_k()[(2, True)][1], "that divides by |A_12| at each k; the question divides by the largest |A_12| "
+                                      "in the band")],
+)
+
+EXERCISES = [richardson_A2, low_k_error]
+
+check_richardson_A2 = richardson_A2.check
+check_low_k_error = low_k_error.check
+
+__all__ = ["NOTEBOOK", "EXERCISES", "check_richardson_A2", "check_low_k_error"]

@@ -1,0 +1,80 @@
+"""Exercises of notebook 04: the frequency domain and the asymptotic series, Eqs. (21)-(25)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .checking import Array, Exercise, Number, WholeNumber
+from .realization import _model, _table1
+
+NOTEBOOK = "04-frequency-domain-and-asymptotic-series"
+
+
+series_order = Exercise(
+    NOTEBOOK, "series_order",
+    "Through which power n of (jk)^-1 the series of the sixth-order model with the static condition agrees with (23).",
+    WholeNumber(), lambda: 2 * 2 - 1,
+    lambda ref: (f"(jk)^-{ref}: the matched Markov parameters are Phi(0) .. Phi^(2)(0+), and Phi^(n) multiplies "
+                 "(jk)^-(n+1) in Eqs. (23) and (25)"),
+    "count the Markov parameters the model matches (the static condition replaces the last one) and remember that "
+    "Phi^(n) goes with (jk)^-(n+1)",
+    lambda: [(4, "the static condition (28) takes the place of the last Markov condition (29): one power less"),
+             (2, "Phi^(n) multiplies (jk)^-(n+1), not (jk)^-n")],
+)
+
+K_EX = 0.5
+
+
+def _A12():
+    return complex(_model(2).frequency_response([K_EX])[0, 0, 1])
+
+
+def _A12_slips():
+    m = _model(2)
+    jk = 1j * K_EX
+    memory = (m.H @ np.linalg.solve(jk * np.eye(m.order) - m.F, m.G))[0, 1]
+    plus_F = (m.H @ np.linalg.solve(jk * np.eye(m.order) + m.F, m.G))[0, 1]
+    nonmemory = complex(m.frequency_response([K_EX])[0, 0, 1] - memory)
+    wrong_sign = nonmemory + 2 * K_EX**2 * m.A2[0, 1]
+    return [(memory, "that is the memory part H (jk I - F)^-1 G alone; Eq. (24) adds -k^2 A2 + jk A1 + A0"),
+            (nonmemory + plus_F, "(jk I - F)^-1, not (jk I + F)^-1: the model's memory is z' = F z + G q"),
+            (wrong_sign + memory, "the sign of the k^2 term: q'' becomes (jk)^2 q = -k^2 q")]
+
+
+model_response = Exercise(
+    NOTEBOOK, "model_response",
+    "A_model,12(k) at k = 0.5 of the sixth-order model (p = 2, no static condition) from Table 1, by Eq. (24) with "
+    "your own numpy, a complex number to 3 significant figures (of its modulus) in each part.",
+    Array((), 3, complex_ok=True), _A12,
+    lambda ref: (f"A_model,12(0.5) = {ref:.4f}, the same as model.frequency_response([0.5])[0, 0, 1]"),
+    "evaluate -k^2 A2 + jk A1 + A0 + H (jk I - F)^-1 G with np.linalg.solve(1j * k * np.eye(6) - F, G) and take "
+    "entry [0, 1]",
+    _A12_slips,
+)
+
+
+def _first_unmatched():
+    m = _model(1)
+    return float((m.H @ m.F @ m.F @ m.G - _table1().markov[2])[0, 0])
+
+
+first_unmatched = Exercise(
+    NOTEBOOK, "first_unmatched",
+    "For the third-order model from Table 1, the first coefficient of (25) that differs from (23): the (1, 1) entry of "
+    "H F^2 G - Phi''(0+), to 3 significant figures.",
+    Number(3), _first_unmatched,
+    lambda ref: (f"(H F^2 G - Phi''(0+))_11 = {ref:.4f}: p = 1 matches Phi(0) and Phi'(0+) only, so the model leaves "
+                 "the series at (jk)^-3"),
+    "compute H @ F @ F @ G for aw.build_model(data, 1) and subtract data.markov[2]",
+    lambda: [(-_first_unmatched(), "the sign: the model's coefficient minus the true one"),
+             (float((_model(1).H @ _model(1).F @ _model(1).F @ _model(1).G)[0, 0]),
+              "that is H F^2 G itself; subtract Phi''(0+) of Table 1")],
+)
+
+EXERCISES = [series_order, model_response, first_unmatched]
+
+check_series_order = series_order.check
+check_model_response = model_response.check
+check_first_unmatched = first_unmatched.check
+
+__all__ = ["NOTEBOOK", "EXERCISES", "check_series_order", "check_model_response", "check_first_unmatched"]

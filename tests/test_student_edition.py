@@ -1,0 +1,89 @@
+"""The student edition: `bash workbook.sh student DIR` writes the notebooks without their solutions.
+
+Built into a temporary folder: no cell tagged `solution` survives, no output shows a reference answer
+or a "Correct." verdict, and every student notebook runs top to bottom without an error.
+"""
+
+import json
+import os
+import re
+import subprocess
+from pathlib import Path
+
+import nbformat
+import numpy as np
+import pytest
+from nbclient import NotebookClient
+
+import aeroworkbook as aw
+
+ROOT = Path(__file__).resolve().parents[1]
+NOTEBOOKS = sorted(p.name for p in (ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb"))
+
+
+@pytest.fixture(scope="module")
+def edition(tmp_path_factory):
+    out = tmp_path_factory.mktemp("student")
+    subprocess.run(["bash", str(ROOT / "workbook.sh"), "student", str(out)], check=True, cwd=ROOT,
+                   capture_output=True, text=True, timeout=600)
+    return out
+
+
+def outputs_text(nb) -> str:
+    parts = []
+    for cell in nb["cells"]:
+        for o in cell.get("outputs", []):
+            parts.append("".join(o.get("text", "")))
+            parts.append("".join(o.get("data", {}).get("text/plain", "")))
+            parts.append("".join(o.get("data", {}).get("text/html", "")))
+    return "\n".join(parts)
+
+
+def printed_forms(answer, digits):
+    """How a reference number would look printed to the asked figures (and to one more)."""
+    values = np.atleast_1d(np.asarray(answer)).ravel()
+    if values.size > 4 or np.iscomplexobj(values):
+        return []
+    forms = []
+    for v in values:
+        for d in (digits, digits + 1):
+            text = f"{float(v):.{d}g}"
+            if len(text.strip("-0.")) >= 2:       # one-figure numbers are everywhere
+                forms.append(text)
+    return forms
+
+
+def test_every_notebook_is_in_the_edition_and_no_solution_survives(edition):
+    assert sorted(p.name for p in edition.glob("*.ipynb")) == NOTEBOOKS
+    answers = {}
+    for ex in aw.exercises.registry():
+        if ex.digits:
+            answers.setdefault(ex.notebook, []).extend(printed_forms(ex.answer, ex.digits))
+    for name in NOTEBOOKS:
+        nb = json.loads((edition / name).read_text())
+        committed = json.loads((ROOT / "notebooks" / name).read_text())
+        n_solutions = sum("solution" in c.get("metadata", {}).get("tags", []) for c in committed["cells"])
+        assert len(nb["cells"]) == len(committed["cells"]) - n_solutions
+        assert not any("solution" in c.get("metadata", {}).get("tags", []) for c in nb["cells"]), name
+        text = outputs_text(nb)
+        assert "Correct." not in text, name
+        for form in answers.get(Path(name).stem, []):
+            assert not re.search(rf"(?<![\d.]){re.escape(form)}(?!\d)", text), f"{name} prints the answer {form}"
+
+
+@pytest.mark.parametrize("name", NOTEBOOKS)
+def test_student_notebook_runs_top_to_bottom(edition, name):
+    nb = nbformat.read(edition / name, as_version=4)
+    env_backend = os.environ.get("MPLBACKEND")
+    os.environ["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"
+    try:
+        NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(edition)}}).execute()
+    finally:
+        if env_backend is None:
+            os.environ.pop("MPLBACKEND")
+        else:
+            os.environ["MPLBACKEND"] = env_backend
+    text = outputs_text(nb)
+    assert "Correct." not in text
+    prompts = sum("exercise" in c.get("metadata", {}).get("tags", []) for c in nb.cells)
+    assert text.count("Not yet. Replace None with your answer") == prompts
