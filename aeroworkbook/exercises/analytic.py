@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from .checking import Array, Exercise, Number
 
 NOTEBOOK = "09-two-dimensional-analytic-case"
@@ -26,29 +28,50 @@ theodorsen_markov = Exercise(
 )
 
 
-def _pole():
+S_EX = 4.0
+
+
+def _model(static=True):
     from ..model import build_model
     from ..theodorsen import lift_deficiency_data
 
-    return float(build_model(lift_deficiency_data(2), 1, static=True).poles()[0].real)
+    return build_model(lift_deficiency_data(2), 1, static=static)
 
 
-p1_static_pole = Exercise(
-    NOTEBOOK, "p1_static_pole",
-    "The pole lambda of the p = 1 model of C(k) with the static condition, built by hand from Eqs. (28)-(29), "
-    "to 3 significant figures.",
-    Number(3), _pole,
-    lambda ref: (f"lambda = H G / (H F^-1 G) = (1/8) / (-1/2) = {ref:g}: Wagner's function 1/2 + s/8 at first, "
-                 "rising to 1 with a time constant of 4"),
-    "with m = 1 everything is a scalar: H G = c1 = 1/8 and H F^-1 G = H G / lambda = -1/2; solve for lambda",
-    lambda: [(1 / _pole(), "that is 1 / lambda: H F^-1 G = (H G) / lambda for a scalar F"),
-             (float(_c(3)[2] / _c(3)[1]), "that is the p = 1 pole without the static condition, F = c2 / c1")],
+def _wagner_model(static=True):
+    from ..theodorsen import lift_deficiency_data
+
+    m = _model(static)
+    return float(lift_deficiency_data(2).A0[0, 0] + m.memory_step_response(np.array([S_EX]))[0, 0, 0])
+
+
+def _wagner_slips():
+    from ..theodorsen import wagner
+
+    return [(_wagner_model(False), "that is the p = 1 model without the static condition (F = c2 / c1 = -1/2); with "
+                                   "it, H F^-1 G = -1/2 fixes lambda"),
+            (_wagner_model() - 0.5, "that is the memory part alone; add the nonmemory 1/2 (C at infinite k)"),
+            (float(wagner(S_EX)), "that is Wagner's function itself (th.wagner); the question asks for the model's")]
+
+
+wagner_p1_static = Exercise(
+    NOTEBOOK, "wagner_p1_static",
+    f"The p = 1 model of C(k) with the static condition, built by hand (lambda from Eqs. 28-29), as an approximation "
+    f"of Wagner's function: its value at s = {S_EX:g}, 1/2 + H G (e^(lambda s) - 1) / lambda, to 3 significant "
+    "figures.",
+    Number(3), _wagner_model,
+    lambda ref: (f"lambda = H G / (H F^-1 G) = (1/8) / (-1/2) = -1/4, and 1/2 + (1/2)(1 - e^-1) = {ref:.4f}; Wagner's "
+                 "function is lower there: one exponential with the right start and the right end rises too fast "
+                 "in between"),
+    "with m = 1 everything is a scalar: H G = c1 = 1/8 and H F^-1 G = H G / lambda = -1/2 give lambda; the memory's "
+    "step response is the integral of H e^(lambda t) G from 0 to s",
+    _wagner_slips,
 )
 
-EXERCISES = [theodorsen_markov, p1_static_pole]
+EXERCISES = [theodorsen_markov, wagner_p1_static]
 
 check_theodorsen_markov = theodorsen_markov.check
-check_p1_static_pole = p1_static_pole.check
+check_wagner_p1_static = wagner_p1_static.check
 
-__all__ = ["NOTEBOOK", "EXERCISES", "check_theodorsen_markov", "check_p1_static_pole"]
+__all__ = ["NOTEBOOK", "EXERCISES", "check_theodorsen_markov", "check_wagner_p1_static"]
 
