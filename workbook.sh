@@ -5,6 +5,7 @@
 #   bash workbook.sh test      run every test: ruff, the unit tests and strict nbval on the notebooks
 #   bash workbook.sh execute   re-execute every notebook in place (after a change that moves a number)
 #   bash workbook.sh student DIR   write the student edition to DIR: the notebooks without their solution cells
+#   bash workbook.sh book      build the HTML book from the executed notebooks into build/book/html
 #   bash workbook.sh setup     only create or update the environment
 # The environment is (re)installed only when requirements.txt or pyproject.toml change.
 # AEROWORKBOOK_VENV=DIR puts the environment elsewhere.
@@ -86,8 +87,11 @@ case "$cmd" in
             --TagRemovePreprocessor.enabled=True --TagRemovePreprocessor.remove_cell_tags=solution \
             --output-dir "$1" notebooks/[0-9][0-9]-*.ipynb
         echo "workbook.sh: the student edition is in $1 (run it with the package installed: pip install $(pwd))" >&2 ;;
+    book)
+        setup
+        exec "$PY" book/build.py "$@" ;;
     *)
-        sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
+        sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
         [ -z "$cmd" ] || die "unknown command '$cmd'"
         exit 2 ;;
 esac
