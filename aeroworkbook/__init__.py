@@ -10,6 +10,7 @@ from . import (
     aeroelastic,
     approximations,
     asymptotic,
+    example,
     exercises,
     flutter,
     gaf,
@@ -25,16 +26,19 @@ from . import (
     widgets,
 )
 from .aerodata import AeroData
-from .model import FiniteStateModel, build_model, simulate
+from .model import AeroModel, FiniteStateModel, StateSpaceModel, build_model, simulate
 from .realization import IllConditionedWarning
 
 __version__ = "0.1.0"
 
 __all__ = [
     "AeroData",
+    "AeroModel",
+    "StateSpaceModel",
     "aeroelastic",
     "approximations",
     "asymptotic",
+    "example",
     "FiniteStateModel",
     "IllConditionedWarning",
     "build_model",

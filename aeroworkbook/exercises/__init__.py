@@ -17,31 +17,31 @@ from __future__ import annotations
 from . import (
     analytic,
     competing,
-    example,
     explorer,
     flutter,
     frequency,
     lattice,
     motion,
     realization,
+    reproducing,
     static,
     time_domain,
 )
 from .analytic import *  # noqa: F403
 from .checking import Exercise, Feedback
 from .competing import *  # noqa: F403
-from .example import *  # noqa: F403
 from .explorer import *  # noqa: F403
 from .flutter import *  # noqa: F403
 from .frequency import *  # noqa: F403
 from .lattice import *  # noqa: F403
 from .motion import *  # noqa: F403
 from .realization import *  # noqa: F403
+from .reproducing import *  # noqa: F403
 from .static import *  # noqa: F403
 from .time_domain import *  # noqa: F403
 
 #: The chapter modules in the order of the notebooks.
-CHAPTERS = (motion, time_domain, realization, frequency, static, lattice, example, explorer, analytic, flutter,
+CHAPTERS = (motion, time_domain, realization, frequency, static, lattice, reproducing, explorer, analytic, flutter,
             competing)
 
 

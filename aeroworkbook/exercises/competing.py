@@ -16,10 +16,10 @@ LAGS = (0.2, 0.6)
 
 @lru_cache(maxsize=1)
 def _example():
+    from .. import example
     from ..modes import paper_modes
-    from ..reproduce import example_data, example_wing
 
-    return example_wing(), paper_modes(), example_data()
+    return example.wing(), paper_modes(), example.data()
 
 
 @lru_cache(maxsize=1)
@@ -58,11 +58,10 @@ roger_steady_error = Exercise(
 T_FAST = 4.0
 
 
-def _pulse(t, d=0, T=T_FAST):
-    a = np.pi / T
-    s, c = np.sin(a * t), np.cos(a * t)
-    v = [s**4, 4 * a * s**3 * c, 4 * a**2 * (3 * s**2 * c**2 - s**4)][d]
-    return np.where((t >= 0) & (t <= T), v, 0.0)
+def _pulse(t, derivative=0):
+    from ..timedomain import smooth_pulse
+
+    return smooth_pulse(t, derivative, duration=T_FAST)
 
 
 @lru_cache(maxsize=1)
@@ -94,7 +93,7 @@ fast_pulse_error = Exercise(
     lambda ref: (f"{ref:.2g}, that is {ref:.1%} (nonmemory part alone: {_fast_pulse()[0][1]:.1%}): a faster motion "
                  "is carried more by the nonmemory terms, which the model keeps exactly, so the memory's error "
                  "weighs less"),
-    "rerun section 2's cells with pulse(t, d, T=4.0) in place of T = 8 (both for the lattice and for aw.simulate), "
+    "rerun section 2's cells with pulse(t, d, duration=4.0) in place of 8 (both for the lattice and for aw.simulate), "
     "and take the torsion column, index 1",
     lambda: [(_fast_pulse()[1][1] * 100, "give a fraction, not a percentage: 0.01 for 1 %"),
              (_fast_pulse()[0][1], "that is the nonmemory (0th-order) model; the question asks for p = 1"),

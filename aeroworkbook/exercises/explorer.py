@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
-
 from .checking import ChoiceSet, Exercise
 from .realization import _build
 
@@ -14,15 +12,14 @@ SETTINGS = {"p = 1, static": (1, True), "p = 2": (2, False), "p = 2, static": (2
             "p = 3": (3, False), "p = 3, static": (3, True)}
 
 
-@lru_cache(maxsize=4)
 def _lattice_data(grid):
-    import numpy as np
+    """The explorer's own data for the source on `grid`."""
+    from .. import widgets
 
-    from ..modes import paper_modes
-    from ..reproduce import example_wing
-    from ..vlm import aero_data
-
-    return aero_data(example_wing(grid), paper_modes(), n_markov=6, max_error=np.inf)
+    names = [name for name, g in widgets.SOURCES.items() if g == grid]
+    if not names:
+        raise ValueError(f"the explorer has no data source on the grid {grid}")
+    return widgets.source_data(names[0])
 
 
 def _stable(grid, p, static):

@@ -35,7 +35,8 @@ typical_section_nu = Exercise(
 @lru_cache(maxsize=1)
 def _points():
     section = _section()
-    return section.flutter_state_space(2, True), section.flutter_state_space(2, False), section.flutter_pk()
+    return (section.flutter_state_space(section.aero_model(2, True)),
+            section.flutter_state_space(section.aero_model(2, False)), section.flutter_pk())
 
 
 flutter_bisection = Exercise(

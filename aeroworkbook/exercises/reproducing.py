@@ -16,11 +16,11 @@ COARSE, FINE = (20, 30), (40, 60)
 
 @lru_cache(maxsize=2)
 def _grid_data(grid):
+    from .. import example
     from ..modes import paper_modes
-    from ..reproduce import example_wing
     from ..vlm import aero_data
 
-    return aero_data(example_wing(grid), paper_modes(), n_markov=4)
+    return aero_data(example.wing(grid), paper_modes(), n_markov=4)
 
 
 def _richardson_A2():
@@ -53,7 +53,7 @@ richardson_A2 = Exercise(
     Number(3), _richardson_A2,
     lambda ref: _richardson_text(ref),
     "halving both element sizes halves a first-order error: A(0) = 2 A(fine) - A(coarse), with A2 from "
-    "vlm.aero_data(rep.example_wing((40, 60)), modes, n_markov=4)",
+    "vlm.aero_data(ex.wing((40, 60)), modes, n_markov=4)",
     _richardson_slips,
 )
 
@@ -62,12 +62,12 @@ K_LOW = np.logspace(-2, -1, 21)
 
 @lru_cache(maxsize=1)
 def _low_k():
+    from .. import example
     from ..modes import paper_modes
-    from ..reproduce import example_data, example_wing
     from ..vlm import harmonic
 
-    data = example_data()
-    A_ref = harmonic(example_wing(), paper_modes(), K_LOW)[:, 0, 1]
+    data = example.data()
+    A_ref = harmonic(example.wing(), paper_modes(), K_LOW)[:, 0, 1]
     errors = {}
     for p, static in ((2, True), (2, False), (1, False)):
         A = _build(data, p, static).frequency_response(K_LOW)[:, 0, 1]
