@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from .checking import ChoiceSet, Exercise
-from .realization import _build
 
 NOTEBOOK = "08-explorer"
 
@@ -12,18 +11,25 @@ SETTINGS = {"p = 1, static": (1, True), "p = 2": (2, False), "p = 2, static": (2
             "p = 3": (3, False), "p = 3, static": (3, True)}
 
 
-def _lattice_data(grid):
-    """The explorer's own data for the source on `grid`."""
+def _source(grid) -> str:
+    """The explorer's data source of our lattice on `grid`."""
     from .. import widgets
 
-    names = [name for name, g in widgets.SOURCES.items() if g == grid]
+    prefix = f"our lattice, {grid[0]} x {grid[1]}"
+    names = [name for name in widgets.SOURCES if name == prefix or name.startswith(prefix + " ")]
     if not names:
-        raise ValueError(f"the explorer has no data source on the grid {grid}")
-    return widgets.source_data(names[0])
+        raise ValueError(f"the explorer has no data source {prefix!r}")
+    return names[0]
 
 
-def _stable(grid, p, static):
-    return _build(_lattice_data(grid), p, static).is_stable()
+def _stable(grid, p, static) -> bool:
+    """The explorer's verdict for these controls."""
+    from .. import widgets
+
+    state = widgets.explorer_state(_source(grid), p=p, static=static)
+    if state.model is None:
+        raise ValueError(state.message)
+    return bool(state.stable)
 
 
 unstable_grids = Exercise(
