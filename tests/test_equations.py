@@ -19,6 +19,11 @@ def notebook_markdown(path):
     return "".join("".join(c["source"]) + "\n" for c in nb["cells"] if c["cell_type"] == "markdown")
 
 
+def notebook_code(path):
+    nb = json.loads(path.read_text())
+    return "".join("".join(c["source"]) + "\n" for c in nb["cells"] if c["cell_type"] == "code")
+
+
 def tags_by_notebook():
     out = {}
     for path in sorted((ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb")):
@@ -69,3 +74,24 @@ def test_function_cites_its_equation(eq):
     _, dotted = equation_map()[eq]
     doc = inspect.getdoc(resolve(dotted)) or ""
     assert f"({eq})" in doc and "Eq" in doc, f"{dotted}'s docstring does not cite Eq. ({eq})"
+
+
+@pytest.mark.parametrize("eq", EQUATIONS)
+def test_function_is_called_in_its_notebook(eq):
+    """The start page's map is a promise: the notebook it names computes the equation with that function.
+
+    A module's function must be called with its module (`vlm.steady(`, `aw.modes.deflection(`) or be
+    imported by name; a method or a class is called as `.name(` or `name(`."""
+    nb_file, dotted = equation_map()[eq]
+    code = notebook_code(ROOT / "notebooks" / nb_file)
+    *parents, name = dotted.split(".")
+    parent = resolve(".".join(parents))
+    if inspect.ismodule(parent):
+        module = parents[-1]
+        called = re.search(rf"\b{module}\.{name}\s*\(", code) or (
+            re.search(rf"^from [\w.]+ import .*\b{name}\b", code, re.M) and re.search(rf"\b{name}\s*\(", code))
+    elif inspect.isclass(resolve(dotted)):
+        called = re.search(rf"\b{name}\s*\(", code)
+    else:
+        called = re.search(rf"\.{name}\s*\(", code)
+    assert called, f"Eq. ({eq}): the start page names {dotted}, which no code cell of {nb_file} calls"
