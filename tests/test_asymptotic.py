@@ -51,7 +51,7 @@ def test_exact_recovery_from_a_finite_state_model(slow_model):
     for name, e in zip(r.relative_error, errors):
         assert e <= max(r.relative_error[name], 1e-13), (name, e, r.relative_error[name])
     # k = 0 is in the table: -int Phi = A0 - A(0) = -H F^-1 G ... up to the fitted A0.
-    assert r.data.has_static
+    assert r.data.minus_int_phi is not None
     assert rel(r.data.minus_int_phi, slow_model.A0 - slow_model.steady()) < 1e-8
 
 
@@ -168,3 +168,39 @@ def test_too_few_high_frequency_points(slow_model):
     k = np.concatenate([np.linspace(0.0, 2.9, 30), [3.5, 4.0, 6.0, 9.0]])
     with pytest.raises(ValueError, match="too few high-frequency points"):
         asymptotic.fit(k, slow_model.frequency_response(k))
+
+
+def test_garbage_tables_give_clear_errors():
+    # Random bad tables (shapes, orders, values): a ValueError or TypeError naming the problem, or
+    # (for a table that happens to be valid) a finite result; never another exception or a NaN.
+    rng = np.random.default_rng(7)
+    for _ in range(200):
+        K = int(rng.integers(0, 60))
+        m = int(rng.integers(1, 3))
+        k = np.sort(rng.uniform(0, 40, K)) if rng.random() < 0.7 else rng.uniform(-5, 40, K)
+        shape = (K, m, m) if rng.random() < 0.7 else tuple(int(s) for s in rng.integers(0, 4, rng.integers(1, 4)))
+        A = rng.normal(size=shape) + 1j * rng.normal(size=shape)
+        if A.size and rng.random() < 0.2:
+            A.flat[rng.integers(A.size)] = rng.choice([np.nan, np.inf])
+        if K > 1 and rng.random() < 0.2:
+            k[-1] = k[0]
+        try:
+            r = asymptotic.fit(k, A, n_markov=int(rng.integers(1, 5)), max_error=1e9)
+        except (ValueError, TypeError) as exc:
+            assert str(exc)
+        else:
+            assert np.all(np.isfinite(r.data.markov)) and np.all(np.isfinite(r.data.A0))
+
+
+@pytest.mark.parametrize("k_max, noise, low, high", [(50.0, 1e-12, 4, 4), (20.0, 1e-12, 3, 3), (50.0, 1e-10, 2, 3),
+                                                     (100.0, 1e-8, 1, 2), (100.0, 1e-6, 0, 0)])
+def test_what_the_frequency_route_needs(table1, k_max, noise, low, high):
+    # The README's statement, Markov parameters supported at max_error = 0.1 by a table of the
+    # p = 2 model of Table 1 with random relative errors (ranges over four noise seeds).
+    model = quiet_build(table1, 2)
+    k = np.linspace(0.0, k_max, int(8 * k_max) + 1)
+    A = model.frequency_response(k)
+    rng = np.random.default_rng(0)
+    A = A * (1 + noise * (rng.normal(size=A.shape) + 1j * rng.normal(size=A.shape)))
+    n = asymptotic.fit(k, A, n_markov=6, max_error=1e9).supported(0.1)
+    assert low <= n <= high, n

@@ -6,7 +6,7 @@ import pytest
 from conftest import quiet_build
 
 import aeroworkbook as aw
-from aeroworkbook import reproduce as rep
+from aeroworkbook import example as ex
 
 
 def assert_labelled(fig):
@@ -52,14 +52,15 @@ def test_bode(models, kw):
     plt.close(axes[0].figure)
 
 
-@pytest.mark.parametrize("number", sorted(rep.FIGURES))
+@pytest.mark.parametrize("number", sorted(ex.FIGURES))
 def test_paper_figures(table1, number):
     models = {"0th order": quiet_build(table1, 0), "3rd order": quiet_build(table1, 1),
               "3rd order, static condition": quiet_build(table1, 1, True)}
     k = np.logspace(-2, 1, 20)
     A_ref = quiet_build(table1, 2).frequency_response(k)          # any smooth reference will do here
-    curves = rep.figure_curves(number, models, table1, k, None, k, A_ref)
-    fig = aw.plotting.paper_figure(curves, k)
+    curves = ex.figure_curves(number, models, table1, k, k, A_ref)
+    fig = aw.plotting.paper_figure(curves)
+    assert (fig.get_axes()[0].get_yscale() == "log") == ex.FIGURES[number].log_amplitude
     assert_labelled(fig)
     assert "3rd order, static condition" in fig.get_axes()[0].get_title(loc="left")    # left out, and said so
     plt.close(fig)
