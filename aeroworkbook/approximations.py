@@ -17,7 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.linalg import logm
+from scipy.linalg import expm, logm
 
 from .model import StateSpaceModel
 
@@ -174,8 +174,9 @@ def era(t, phi, order: int, data, rows: int | None = None):
         raise ValueError(f"ERA needs t (L,) with L >= 5 and phi (L, {m}, {m}) for the {m} modes of data; "
                          f"got t {t.shape} and phi {phi.shape}")
     dt = float(t[1] - t[0])
-    D3 = (phi[3:] - 3 * phi[2:-1] + 3 * phi[1:-2] - phi[:-3]) / dt**3     # Phi((l - 1) dt), l = 2 ..
-    h = D3 * dt                                                         # Markov parameters, n = 1, 2, ...
+    D3 = (phi[3:] - 3 * phi[2:-1] + 3 * phi[1:-2] - phi[:-3]) / dt**3     # Phi(t0 + n dt), n = 0, 1, ...
+    t0 = float(t[0]) + 1.5 * dt             # the centre of the first four samples (2 dt on the lattice's grid)
+    h = D3 * dt                                                         # Markov parameters, n = 0, 1, ...
     rows = rows or (h.shape[0] - 1) // 2
     if rows * m < order or 2 * rows > h.shape[0]:
         raise ValueError(f"order {order} needs a Hankel matrix of at least {order} rows; the response gives "
@@ -188,8 +189,8 @@ def era(t, phi, order: int, data, rows: int | None = None):
     B = (sr[:, None] * Vt[:order])[:, :m]
     C = (Ur * sr[None, :])[:m]
     F = np.real(logm(Ad)) / dt
-    # h_n = C Ad^(n-1) B, and Phi(n dt) dt = H exp(F n dt) G dt: B = Ad G dt (h starts at t = dt).
-    G = np.linalg.solve(Ad, B) / dt
+    # h_n = C Ad^n B, and h_n = Phi(t0 + n dt) dt = H exp(F t0) exp(F n dt) G dt: B = exp(F t0) G dt.
+    G = np.linalg.solve(expm(F * t0), B) / dt
     return ERAModel(A2=np.array(data.A2), A1=np.array(data.A1), A0=np.array(data.A0), F=F, G=G, H=C,
                     mode_names=data.mode_names, label=f"ERA, {order} states",
                     source=f"ERA on {h.shape[0]} kernel samples, dt = {dt:g}, {rows} x {rows} Hankel blocks, "

@@ -62,3 +62,16 @@ def test_bad_inputs():
         ap.roger(k, A[:3], [0.1])
     with pytest.raises(ValueError, match="ERA needs t"):
         ap.era(np.arange(10.0), np.zeros((10, 2, 2)), 3, aw.paper.table1())
+
+
+def test_era_recovers_a_known_weighting_pattern():
+    """ERA on the sampled t^2/2 response of a known model gives back its weighting pattern H exp(Ft) G,
+    including the time origin of the sampled kernel (the third differences sit at t0 + 1.5 dt)."""
+    data = aw.theodorsen.lift_deficiency_data(4)
+    exact = aw.build_model(data, 2)
+    dt = 0.1
+    for t in (dt * (np.arange(1, 301) - 0.5), dt * np.arange(300)):      # the lattice's grid, and one from t = 0
+        fit = aw.approximations.era(t, exact.response_to_t2(t), 2, data)
+        s = np.array([0.0, 0.5, 2.0, 8.0])
+        # within the O(dt^2) error of the third differences (5e-4 here); one step off in time would be 4 %
+        np.testing.assert_allclose(fit.weighting_pattern(s), exact.weighting_pattern(s), rtol=2e-3)
