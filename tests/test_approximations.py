@@ -75,3 +75,9 @@ def test_era_recovers_a_known_weighting_pattern():
         s = np.array([0.0, 0.5, 2.0, 8.0])
         # within the O(dt^2) error of the third differences (5e-4 here); one step off in time would be 4 %
         np.testing.assert_allclose(fit.weighting_pattern(s), exact.weighting_pattern(s), rtol=2e-3)
+
+
+def test_era_refuses_uneven_times():
+    t = np.cumsum(np.linspace(0.05, 0.1, 40))
+    with pytest.raises(ValueError, match="uniformly spaced"):
+        ap.era(t, np.zeros((40, 2, 2)), 2, aw.theodorsen.airfoil_aero_data(0.0, 4))
