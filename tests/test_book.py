@@ -193,7 +193,7 @@ def test_every_solution_is_folded(book):
     order, _ = book_build.reading_order(NOTEBOOKS)
     for name in order:
         page = (book / f"{name}.html").read_text()
-        folded = page.count('<details class="admonition hide aw-solution">') + len(
+        folded = page.count('<details class="admonition hide above-input aw-solution">') + len(
             re.findall(r'<div class="cell tag_solution[^"]*"[^>]*>\s*<details class="admonition hide', page))
         assert folded == solution_count(name), f"{name}: {solution_count(name)} solution cells, {folded} folded"
 
@@ -201,7 +201,8 @@ def test_every_solution_is_folded(book):
 def test_toy_solutions_and_widgets(toy):
     html, _ = toy
     page = (html / "01-toy.html").read_text()
-    text_solution = page.split('<details class="admonition hide aw-solution">', 1)[1].split("</details>", 1)[0]
+    fold = '<details class="admonition hide above-input aw-solution">'
+    text_solution = page.split(fold, 1)[1].split("</details>", 1)[0]
     assert "The answer is" in text_solution
     assert re.search(r'<div class="cell tag_solution[^"]*"[^>]*>\s*<details class="admonition hide', page)
     assert "Show the solution" in page
@@ -302,9 +303,12 @@ def check_solutions(page, where: str) -> int:
         fold = folds.nth(i)
         assert fold.get_attribute("open") is None, f"{where}: solution {i + 1} is open"
         body = fold.locator(":scope > :not(summary)").first
+        show, hide = fold.locator(":scope > summary > p.collapsed"), fold.locator(":scope > summary > p.expanded")
         assert not body.is_visible(), f"{where}: solution {i + 1} is visible before it is opened"
+        assert show.is_visible() and not hide.is_visible(), f"{where}: solution {i + 1}: its label is wrong"
         fold.locator(":scope > summary").click()
         assert body.is_visible(), f"{where}: solution {i + 1} does not open"
+        assert hide.is_visible() and not show.is_visible(), f"{where}: solution {i + 1}: its label does not change"
     return folds.count()
 
 

@@ -32,14 +32,17 @@ class SolutionDirective(Directive):
 
 
 def visit_solution(self, node):
-    # The markup of MyST-NB's hidden code cells, so both kinds of solution look and work alike.
-    self.body.append('<details class="admonition hide aw-solution">\n<summary aria-label="Toggle the solution">\n'
+    # The markup of MyST-NB's hidden code cells (its style sheet keys on it), so both kinds of solution
+    # look and work alike.
+    self.body.append('<div class="cell docutils container aw-solution-cell">\n'
+                     '<details class="admonition hide above-input aw-solution">\n'
+                     '<summary aria-label="Toggle the solution">\n'
                      '<p class="collapsed admonition-title">Show the solution</p>\n'
                      '<p class="expanded admonition-title">Hide the solution</p>\n</summary>\n')
 
 
 def depart_solution(self, node):
-    self.body.append("</details>\n")
+    self.body.append("</details>\n</div>\n")
 
 
 def tagged_display(tex: str) -> str | None:
