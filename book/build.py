@@ -110,12 +110,21 @@ def stage_notebook(path: Path, order: list[str]) -> dict:
     return nb
 
 
-COMMAND = re.compile(r"^#\s+(bash workbook\.sh \w+(?: [A-Z]+)*)\s{2,}(\S.*)$", re.M)
+COMMAND = re.compile(r"^#\s+(bash workbook\.sh \w+(?: [A-Z-]+)*)\s{2,}(\S.*)$")
+CONTINUED = re.compile(r"^#\s{10,}(\S.*)$")       # a description's next line, indented under it
 
 
 def workbook_commands() -> list[tuple[str, str]]:
     """The commands workbook.sh lists in its header, with what each does."""
-    return COMMAND.findall((ROOT / "workbook.sh").read_text(encoding="utf-8"))
+    commands = []
+    for line in (ROOT / "workbook.sh").read_text(encoding="utf-8").splitlines():
+        if not line.startswith("#"):
+            break
+        if match := COMMAND.match(line):
+            commands.append([match[1], match[2]])
+        elif (match := CONTINUED.match(line)) and commands:
+            commands[-1][1] += " " + match[1]
+    return [tuple(c) for c in commands]
 
 
 def run_it_yourself() -> str:

@@ -138,7 +138,7 @@ def test_run_it_yourself_gives_the_quick_start_and_every_command(book):
     assert {"lab", "test", "book"} <= {cmd.split()[2] for cmd, _ in commands}
     for cmd, _ in commands:
         assert f'<span class="pre">{cmd.split()[-1]}</span>' in page, f"{cmd} is not on 'Run it yourself'"
-    for needed in ("bash workbook.sh lab", "bash workbook.sh test", "environment.yml", "voila"):
+    for needed in ("bash workbook.sh lab", "bash workbook.sh test", "environment.yml", "Voila"):
         assert needed in re.sub(r"<[^>]+>", "", page), f"'Run it yourself' does not say {needed}"
 
 
