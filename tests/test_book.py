@@ -87,6 +87,7 @@ def toy(tmp_path_factory):
                       "back to [the start](00-start.ipynb)."),
         markdown_cell("## Exercise\n\nWhat is $6 \\times 7$? (Notebook 02 does not say; nor does `notebook 02`.)"),
         code_cell("answer = None", "None\n"),
+        code_cell("raise SystemExit('the book executed me')", "a saved output, never recomputed\n"),
         markdown_cell("The answer is $6 \\times 7 = 42$, as the cell below prints.", tags=["solution"]),
         code_cell("print(6 * 7)", "42\n", tags=["solution", "nbval-ignore-output"]),
         slider,
@@ -204,6 +205,7 @@ def test_toy_solutions_and_widgets(toy):
     assert "The answer is" in text_solution
     assert re.search(r'<div class="cell tag_solution[^"]*"[^>]*>\s*<details class="admonition hide', page)
     assert "Show the solution" in page
+    assert "a saved output, never recomputed" in page                  # nothing is executed
     assert "aw-widget-note" in page and "IntSlider(" not in page
     assert 'href="01-toy.html#exercise"' in (html / "00-start.html").read_text()
     assert 'Notebook <a class="reference internal" href="02-forgotten.html"' in page   # a mention is a link
