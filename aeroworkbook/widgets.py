@@ -27,7 +27,8 @@ from .realization import IllConditionedWarning, max_order, required_markov
 
 __all__ = ["DataSource", "Reference", "SOURCES", "register", "source_data", "source_reference", "DEFAULT_SOURCE",
            "ExplorerState", "explorer_state", "Frame", "explorer_frame", "ExplorerFigure", "draw_state", "explorer",
-           "slider"]
+           "slider", "FLUTTER_SYSTEMS", "FlutterState", "flutter_state", "FlutterFigure", "draw_flutter_state",
+           "flutter_explorer"]
 
 
 @dataclass(frozen=True)
@@ -336,9 +337,12 @@ def explorer_frame(source: str, element) -> Frame:
     re_max = max(0.45 * abs(re_min), 1.3 * np.max(lam.real, initial=0))
     im_max = max(0.3, 1.3 * np.max(np.abs(lam.imag), initial=0))
     r = ref.A[:, i, j]
+    # The reference and the 0th-order curve always in view; a wild model curve may leave it.
+    keep_a = np.concatenate([_amplitude(r, db), _amplitude(curves[0], db)])
+    keep_p = np.concatenate([_phase(r), _phase(curves[0])])
     frame = Frame((re_min, re_max), (-im_max, im_max),
-                  _span(np.concatenate([_amplitude(c, db) for c in curves] + [_amplitude(r, db)]), _amplitude(r, db)),
-                  _span(np.concatenate([_phase(c) for c in curves] + [_phase(r)]), _phase(r)), db)
+                  _span(np.concatenate([_amplitude(c, db) for c in curves] + [keep_a]), keep_a),
+                  _span(np.concatenate([_phase(c) for c in curves] + [keep_p]), keep_p), db)
     _frame_cache[key] = frame
     return frame
 
@@ -437,15 +441,18 @@ class ExplorerFigure:
 
 
 class _Blitter:
-    """Redraw a live figure's animated artists over its saved background; a full draw saves a new one."""
+    """Redraw a live figure's animated artists over its saved background; a full draw saves a new one.
 
-    def __init__(self, fig, panels: ExplorerFigure):
-        self.fig, self.panels, self.background = fig, panels, None
+    draw_dynamic(fig) draws the figure's animated artists.
+    """
+
+    def __init__(self, fig, draw_dynamic):
+        self.fig, self.draw_dynamic, self.background = fig, draw_dynamic, None
         fig.canvas.mpl_connect("draw_event", self._on_draw)
 
     def _on_draw(self, event):
         self.background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
-        self.panels.draw_dynamic(self.fig)
+        self.draw_dynamic(self.fig)
 
     def refresh(self, full: bool) -> None:
         canvas = self.fig.canvas
@@ -453,7 +460,7 @@ class _Blitter:
             canvas.draw_idle()
             return
         canvas.restore_region(self.background)
-        self.panels.draw_dynamic(self.fig)
+        self.draw_dynamic(self.fig)
         canvas.blit_whole(self.fig.bbox)
 
 
@@ -554,7 +561,7 @@ def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, ele
     ax_amp = fig_bode.add_subplot(2, 1, 1)
     panels = ExplorerFigure(fig_poles.add_subplot(1, 1, 1), (ax_amp, fig_bode.add_subplot(2, 1, 2, sharex=ax_amp)),
                             animated=True)
-    blitters = [_Blitter(fig_poles, panels), _Blitter(fig_bode, panels)]
+    blitters = [_Blitter(fig_poles, panels.draw_dynamic), _Blitter(fig_bode, panels.draw_dynamic)]
     fig_poles.subplots_adjust(left=0.17, right=0.96, top=0.92, bottom=0.13)
     fig_bode.subplots_adjust(left=0.17, right=0.97, top=0.92, bottom=0.13, hspace=0.12)
 
@@ -590,24 +597,385 @@ def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, ele
     row = w.Layout(display="flex", flex_flow="row wrap", align_items="center", grid_gap="4px 16px")
     controls = w.HBox([c_p, c_static, c_source, c_element], layout=row)
     figures = w.HBox([fig_poles.canvas, fig_bode.canvas], layout=w.Layout(flex_flow="row wrap"))
-    box = _Explorer([controls, summary, figures, table])
+    box = _placeholder_box([controls, summary, figures, table], PLACEHOLDER)
+    box.add_class("aw-explorer")
     box.controls = {"p": c_p, "static": c_static, "source": c_source, "element": c_element}
     box.figures, box.table, box.summary, box.panels = (fig_poles, fig_bode), table, summary, panels
     return box
 
 
-@lru_cache(maxsize=1)
-def _explorer_class():
+@lru_cache(maxsize=4)
+def _box_class(text: str):
     import ipywidgets as w
 
     class Explorer(w.VBox):
-        """The explorer's box; a viewer without the widget state shows PLACEHOLDER, not a widget repr."""
+        """An explorer's box; a viewer without the widget state shows `text`, not a widget repr."""
 
         def __repr__(self):
-            return PLACEHOLDER
+            return text
 
     return Explorer
 
 
-def _Explorer(children):
-    return _explorer_class()(children)
+def _placeholder_box(children, text: str):
+    return _box_class(text)(children)
+
+
+# ------------------------------------------------------------------ the flutter explorer
+#: The flutter explorer's systems: the typical section of notebook 10 and the AR = 6 wing with the
+#: structure stated in `example` (ours, not the paper's).
+FLUTTER_SYSTEMS = ("typical section", "AR = 6 wing")
+#: The typical section's fixed data, the textbook case of notebook 10 (Hodges and Pierce): mass centre
+#: e = -1/10 and r^2 = 6/25 about the elastic axis; the elastic axis a, mu and sigma are on sliders.
+SECTION_E = -0.1
+SECTION_R2 = 6 / 25
+FLUTTER_U_MAX = {"typical section": 4.0, "AR = 6 wing": 6.0}
+FLUTTER_P_MAX = {"typical section": 4, "AR = 6 wing": 3}
+#: Theodorsen's A(k) is tabulated here and interpolated in log k for p-k (relative error below 1e-4,
+#: so that a whole V-g diagram takes a fraction of a second); the wing's vortex method likewise.
+THEODORSEN_K = np.logspace(-4, 2, 600)
+WING_K = np.logspace(-3, 1.5, 200)
+
+
+@dataclass
+class FlutterState:
+    """What the flutter explorer shows for one setting (speeds U = V / (b omega_ref), tau = omega_ref t).
+
+    roots: (n, 2m + N) eigenvalues of the state equation (2) + (15) at each of `speeds`; pk: (n, m)
+    p-k roots with the reference A(k) (`reference` says which); current, current_pk: the same at U.
+    """
+
+    system: str
+    U: float
+    p: int
+    static: bool
+    model_name: str
+    aero_stable: bool
+    speeds: np.ndarray
+    roots: np.ndarray
+    pk: np.ndarray
+    current: np.ndarray
+    current_pk: np.ndarray
+    reference: str
+    flutter_pk: object | None
+    flutter_ss: object | None
+    notes: str = ""
+
+    @property
+    def summary(self) -> str:
+        """Sentences: the p-k flutter point, the state equation's, and the state at the current speed."""
+        out = []
+        if self.flutter_pk is not None:
+            out.append(f"p-k with the {self.reference}: flutter at U = {self.flutter_pk.speed:.3f} "
+                       f"(omega / omega_ref = {self.flutter_pk.frequency:.3f}).")
+        else:
+            out.append(f"p-k with the {self.reference}: no flutter below U = {self.speeds[-1]:.1f}.")
+        if self.flutter_ss is not None:
+            diff = (f", {abs(self.flutter_ss.speed / self.flutter_pk.speed - 1):.1%} "
+                    f"{'low' if self.flutter_ss.speed < self.flutter_pk.speed else 'high'}"
+                    if self.flutter_pk is not None else "")
+            out.append(f"The state equation with the {self.model_name} model: U = {self.flutter_ss.speed:.3f}{diff}.")
+        elif self.aero_stable:
+            out.append(f"The state equation with the {self.model_name} model: no flutter below "
+                       f"U = {self.speeds[-1]:.1f}.")
+        top = self.current[np.argmax(self.current.real)]
+        if top.real < 0:
+            verdict = "stable"
+        elif abs(top.imag) < 1e-9:
+            verdict = "UNSTABLE: a real root has crossed (divergence, or an unstable aerodynamic lag)"
+        else:
+            verdict = "UNSTABLE: an oscillatory root has crossed (flutter)"
+        out.append(f"At U = {self.U:.2f} the state equation is {verdict}; its largest real part is {top.real:.3g}.")
+        return " ".join(out + ([self.notes] if self.notes else []))
+
+
+def _check_flutter_inputs(system, U, p, static, mu, sigma, a):
+    from . import validation
+
+    if system not in FLUTTER_SYSTEMS:
+        raise ValueError(f"system must be one of {FLUTTER_SYSTEMS}; got {system!r}")
+    U = validation.number("U", U)
+    if not 0 < U <= 10 * FLUTTER_U_MAX[system]:
+        raise ValueError(f"U must be a positive speed up to {10 * FLUTTER_U_MAX[system]:g}; got {U!r}")
+    p = validation.integer("p", p, minimum=0)
+    if p > FLUTTER_P_MAX[system]:
+        raise ValueError(f"p must be at most {FLUTTER_P_MAX[system]} for the {system}; got {p!r}")
+    return (U, p, validation.flag("static", static), validation.number("mu", mu), validation.number("sigma", sigma),
+            validation.number("a", a))
+
+
+@lru_cache(maxsize=16)
+def _flutter_system(system: str, mu: float, sigma: float, a: float):
+    """(the structure, A(k) for p-k, its name); the section's A(k) is Theodorsen's, tabulated."""
+    from .flutter import TypicalSection, interpolate_A
+    from .theodorsen import airfoil_A
+
+    if system == "typical section":
+        section = TypicalSection(a=a, e=SECTION_E, mu=mu, r2=SECTION_R2, sigma=sigma)
+        return section, interpolate_A(THEODORSEN_K, airfoil_A(THEODORSEN_K, a)), "exact Theodorsen function"
+    nc, ns = example.GRID
+    return (example.structure(), interpolate_A(WING_K, example.reference(k=WING_K)),
+            f"vortex method (our lattice {nc} x {ns})")
+
+
+@lru_cache(maxsize=16)
+def _pk_curves(system: str, mu: float, sigma: float, a: float, n_speeds: int):
+    """The p-k roots over the speed range and the p-k flutter point (None if none below U_max)."""
+    structure, A_of_k, _ = _flutter_system(system, mu, sigma, a)
+    u_max = FLUTTER_U_MAX[system]
+    speeds = np.linspace(u_max / n_speeds, u_max, n_speeds)
+    pk = np.array([structure.pk_roots(U, A_of_k) for U in speeds])
+    try:
+        point = structure.flutter_pk(A_of_k, U_max=u_max, n_scan=n_speeds)
+    except ValueError:
+        point = None
+    return speeds, pk, point
+
+
+@lru_cache(maxsize=32)
+def _aero_model(system: str, a: float, p: int, static: bool):
+    if system == "typical section":
+        from .flutter import TypicalSection
+
+        return TypicalSection(a=a, e=SECTION_E, mu=20.0, r2=SECTION_R2, sigma=0.4).aero_model(p, static)
+    model, _ = _build(example.data(), p, static)
+    return model
+
+
+@lru_cache(maxsize=32)
+def _state_space_curves(system: str, mu: float, sigma: float, a: float, p: int, static: bool, n_speeds: int):
+    structure, _, _ = _flutter_system(system, mu, sigma, a)
+    model = _aero_model(system, a, p, static)
+    u_max = FLUTTER_U_MAX[system]
+    speeds = np.linspace(u_max / n_speeds, u_max, n_speeds)
+    roots = np.array([structure.state_space_roots(model, U) for U in speeds])
+    point = None
+    if model.is_stable():
+        try:
+            point = structure.flutter_state_space(model, U_max=u_max, n_scan=n_speeds)
+        except ValueError:
+            point = None
+    return model, roots, point
+
+
+def flutter_state(system: str = "typical section", U: float = 2.0, p: int = 2, static: bool = True,
+                  mu: float = 20.0, sigma: float = 0.4, a: float = -0.2, n_speeds: int = 40) -> FlutterState:
+    """Everything the flutter explorer draws, as a plain function.
+
+    The typical section (mass centre e = SECTION_E, r^2 = SECTION_R2; elastic axis a, mass ratio mu,
+    frequency ratio sigma = omega_h / omega_theta) or the AR = 6 wing (`example.structure()`; mu, sigma
+    and a are not used), with the paper's aerodynamic model of degree p (2-D: exact Markov parameters
+    of Theodorsen's function; the wing: our lattice's data).  The state equation's roots and the p-k
+    roots with the exact reference are computed at n_speeds speeds up to FLUTTER_U_MAX, and at U.
+    """
+    U, p, static, mu, sigma, a = _check_flutter_inputs(system, U, p, static, mu, sigma, a)
+    if system != "typical section":
+        mu, sigma, a = 0.0, 0.0, 0.0          # one cache entry: the wing's structure is fixed
+    structure, A_of_k, reference = _flutter_system(system, mu, sigma, a)
+    speeds, pk, point_pk = _pk_curves(system, mu, sigma, a, n_speeds)
+    model, roots, point_ss = _state_space_curves(system, mu, sigma, a, p, static, n_speeds)
+    notes = ""
+    if not model.is_stable():
+        notes = (f"The {model.name} aerodynamic model is unstable by itself (a pole at "
+                 f"{np.max(model.poles().real):+.3g}), so the state equation has no flutter boundary.")
+    return FlutterState(system, U, p, static, model.name, model.is_stable(), speeds, roots, pk,
+                        structure.state_space_roots(model, U), structure.pk_roots(U, A_of_k), reference,
+                        point_pk, point_ss, notes)
+
+
+#: Roots with Im p above this are drawn in the V-g and V-omega diagrams (the structural, oscillatory ones).
+OSCILLATORY = 0.1
+
+
+def _damping(roots):
+    """g = 2 Re p / Im p of the oscillatory roots, with their frequencies: (g, omega), flattened."""
+    r = np.asarray(roots)
+    r = r[r.imag > OSCILLATORY]
+    return 2 * r.real / r.imag, r.imag
+
+
+class FlutterFigure:
+    """The flutter explorer's panels: the root locus (upper half plane), and V-g over V-omega.
+
+    The loci are drawn once for the structure and the model; the current speed's roots and the
+    speed marker are animated (blitted) when only U changes.
+    """
+
+    def __init__(self, ax_locus, ax_g, ax_w, animated: bool = False):
+        self.ax_locus, self.ax_g, self.ax_w, self.key = ax_locus, ax_g, ax_w, None
+        dyn = dict(animated=animated)
+        ax = ax_locus
+        ax.axvspan(0, 1e6, color="#c0392b", alpha=0.08, lw=0, label="right half plane (unstable)")
+        ax.axvline(0, color="0.3", lw=0.8)
+        (self.locus,) = ax.plot([], [], ".", ms=2.5, color="C0", alpha=0.45, label="state equation, all speeds")
+        (self.now,) = ax.plot([], [], "o", mfc="none", mec="C1", ms=9, mew=1.6, label="state equation at U", **dyn)
+        (self.now_pk,) = ax.plot([], [], "x", color="k", ms=8, mew=1.4, label="p-k at U", **dyn)
+        ax.set_xlabel("Re $p$ (growth rate)")
+        ax.set_ylabel("Im $p$ (frequency $\\omega / \\omega_{ref}$)")
+        ax.set_title("root locus of the state equation (2) + (15)")
+        self.pk_lines = [ax_g.plot([], [], "-", color="C2", lw=1.4)[0] for _ in range(4)] + \
+                        [ax_w.plot([], [], "-", color="C2", lw=1.4)[0] for _ in range(4)]
+        (self.ss_g,) = ax_g.plot([], [], ".", ms=3, color="C0")
+        (self.ss_w,) = ax_w.plot([], [], ".", ms=3, color="C0")
+        (self.flutter_g,) = ax_g.plot([], [], "*", ms=11, color="C1", mec="k", mew=0.6, zorder=4)
+        (self.flutter_w,) = ax_w.plot([], [], "*", ms=11, color="C1", mec="k", mew=0.6, zorder=4)
+        self.speed_lines = [ax_g.axvline(1, color="C1", lw=1.2, **dyn), ax_w.axvline(1, color="C1", lw=1.2, **dyn)]
+        ax_g.axhline(0, color="0.3", lw=0.8)
+        ax_g.set_ylabel("damping $g = 2\\,$Re $p$ / Im $p$")
+        ax_w.set_ylabel("frequency $\\omega / \\omega_{ref}$")
+        ax_w.set_xlabel("speed $U = V / (b\\,\\omega_{ref})$")
+        ax_g.tick_params(labelbottom=False)
+        self.dynamic = [self.now, self.now_pk, *self.speed_lines]
+
+    def update(self, state: FlutterState) -> bool:
+        """Move the artists to `state`; True if more than the speed changed (a full redraw is due)."""
+        key = (state.system, state.p, state.static, id(state.roots), id(state.pk))
+        full = key != self.key
+        if full:
+            self.key = key
+            self._draw_loci(state)
+        now = state.current[state.current.imag >= 0]
+        self.now.set_data(now.real, now.imag)
+        self.now_pk.set_data(state.current_pk.real, state.current_pk.imag)
+        for line in self.speed_lines:
+            line.set_xdata([state.U, state.U])
+        return full
+
+    def _draw_loci(self, state: FlutterState) -> None:
+        roots = state.roots[state.roots.imag >= 0]
+        self.locus.set_data(roots.real, roots.imag)
+        osc = state.roots[state.roots.imag > OSCILLATORY]
+        spread = np.concatenate([osc.ravel(), state.pk.ravel()])
+        re_lo, re_hi = min(np.min(spread.real), -0.05), max(np.max(spread.real), 0.05)
+        pad = 0.1 * (re_hi - re_lo)
+        self.ax_locus.set_xlim(re_lo - pad, re_hi + pad)
+        self.ax_locus.set_ylim(0, 1.15 * np.max(spread.imag))
+        self.ax_locus.legend(loc="upper left", fontsize=8)
+        m = state.pk.shape[1]
+        for n, line in enumerate(self.pk_lines):
+            mode, panel = n % 4, n // 4
+            line.set_visible(mode < m)
+            if mode < m:
+                r = state.pk[:, mode]
+                line.set_data(state.speeds, 2 * r.real / r.imag if panel == 0 else r.imag)
+        g, w = [], []
+        speeds = []
+        for U, r in zip(state.speeds, state.roots):
+            gi, wi = _damping(r)
+            g.append(gi)
+            w.append(wi)
+            speeds.append(np.full(gi.size, U))
+        speeds, g, w = np.concatenate(speeds), np.concatenate(g), np.concatenate(w)
+        self.ss_g.set_data(speeds, g)
+        self.ss_w.set_data(speeds, w)
+        points = [fp for fp in (state.flutter_pk, state.flutter_ss) if fp is not None]
+        self.flutter_g.set_data([fp.speed for fp in points], [0.0] * len(points))
+        self.flutter_w.set_data([fp.speed for fp in points], [fp.frequency for fp in points])
+        g_pk = 2 * state.pk.real / state.pk.imag
+        lo = max(min(np.min(g_pk), np.min(g, initial=0)), -1.0)
+        hi = min(max(np.max(g_pk), np.max(g, initial=0), 0.05), 0.6)
+        self.ax_g.set_xlim(0, state.speeds[-1])
+        self.ax_g.set_ylim(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo))
+        self.ax_w.set_xlim(0, state.speeds[-1])
+        self.ax_w.set_ylim(0, 1.15 * max(np.max(state.pk.imag), np.max(w, initial=0)))
+        self.ax_g.set_title("V-g and V-$\\omega$: p-k (lines) against the state equation (dots)")
+        self.ax_g.legend([self.pk_lines[0], self.ss_g, self.flutter_g],
+                         [f"p-k, {state.reference}", f"state equation, {state.model_name}", "flutter points"],
+                         loc="lower left", fontsize=8)
+
+    def draw_dynamic(self, fig) -> None:
+        for artist in self.dynamic:
+            if artist.figure is fig:
+                fig.draw_artist(artist)
+
+
+def draw_flutter_state(state: FlutterState, fig=None):
+    """The flutter explorer's panels on one figure (root locus left, V-g over V-omega right)."""
+    import matplotlib.pyplot as plt
+
+    if fig is None:
+        fig = plt.figure(figsize=(11, 4.6))
+    fig.clear()
+    grid = fig.add_gridspec(2, 2, width_ratios=(1, 1.2))
+    ax_g = fig.add_subplot(grid[0, 1])
+    panels = FlutterFigure(fig.add_subplot(grid[:, 0]), ax_g, fig.add_subplot(grid[1, 1], sharex=ax_g))
+    panels.update(state)
+    fig.tight_layout()
+    return fig
+
+
+#: What a viewer that cannot run the flutter explorer shows where it will be.
+FLUTTER_PLACEHOLDER = "The flutter explorer: its controls and live plots appear here when the cells are run."
+
+
+def flutter_explorer(system: str = "typical section", U: float = 2.0, p: int = 2, static: bool = True):
+    """The flutter explorer: sliders for the speed, the section's mass ratio, frequency ratio and elastic
+    axis, the order p and the static condition; the root locus with the current speed marked, V-g and
+    V-omega of p-k beside the state equation's roots, and each flutter speed.  Updated in place."""
+    import ipywidgets as w
+
+    from . import plotting
+
+    style = {"description_width": "initial"}
+    narrow = w.Layout(width="290px", max_width="100%")
+    c_system = w.Dropdown(options=FLUTTER_SYSTEMS, value=system, description="system", style=style,
+                          layout=w.Layout(width="230px", max_width="100%"))
+    c_U = w.FloatSlider(value=U, min=0.05, max=FLUTTER_U_MAX[system], step=0.01, description="speed U",
+                        continuous_update=True, readout_format=".2f", style=style, layout=narrow)
+    c_mu = w.FloatSlider(value=20.0, min=5.0, max=100.0, step=1.0, description="mass ratio μ",
+                         continuous_update=False, readout_format=".0f", style=style, layout=narrow)
+    c_sigma = w.FloatSlider(value=0.4, min=0.1, max=1.2, step=0.01, description="ω_h / ω_θ",
+                            continuous_update=False, readout_format=".2f", style=style, layout=narrow)
+    c_a = w.FloatSlider(value=-0.2, min=-0.55, max=0.35, step=0.01, description="elastic axis a",
+                        continuous_update=False, readout_format=".2f", style=style, layout=narrow)
+    c_p = slider("order p", 0, FLUTTER_P_MAX[system], p)
+    c_p.layout = narrow
+    c_static = w.Checkbox(value=static, description="static condition (Eq. 28)", indent=False,
+                          layout=w.Layout(width="auto"))
+    summary = w.HTML()
+    summary.add_class("aw-summary")
+    plotting.use_style()
+    fig_locus, fig_vg = _live_figure(*PANEL_PX), _live_figure(PANEL_PX[0] + 60, PANEL_PX[1])
+    ax_g = fig_vg.add_subplot(2, 1, 1)
+    panels = FlutterFigure(fig_locus.add_subplot(1, 1, 1), ax_g, fig_vg.add_subplot(2, 1, 2, sharex=ax_g),
+                           animated=True)
+    fig_locus.subplots_adjust(left=0.17, right=0.96, top=0.92, bottom=0.13)
+    fig_vg.subplots_adjust(left=0.17, right=0.97, top=0.92, bottom=0.13, hspace=0.12)
+    blitters = [_Blitter(fig_locus, panels.draw_dynamic), _Blitter(fig_vg, panels.draw_dynamic)]
+    busy = []
+
+    def update(*_):
+        if busy:
+            return
+        state = flutter_state(c_system.value, c_U.value, c_p.value, c_static.value, c_mu.value, c_sigma.value,
+                              c_a.value)
+        summary.value = f"<p>{state.summary}</p>"
+        full = panels.update(state)
+        for blitter in blitters:
+            blitter.refresh(full)
+
+    def new_system(change):
+        busy.append(True)
+        try:
+            section = change["new"] == "typical section"
+            for c in (c_mu, c_sigma, c_a):
+                c.disabled = not section
+            c_U.max = FLUTTER_U_MAX[change["new"]]
+            c_p.max = FLUTTER_P_MAX[change["new"]]
+        finally:
+            busy.clear()
+
+    c_system.observe(new_system, names="value")
+    for control in (c_system, c_U, c_mu, c_sigma, c_a, c_p, c_static):
+        control.observe(update, names="value")
+    new_system({"new": system})
+    update()
+    row = w.Layout(display="flex", flex_flow="row wrap", align_items="center", grid_gap="4px 16px")
+    controls = w.HBox([c_system, c_U, c_p, c_static, c_mu, c_sigma, c_a], layout=row)
+    figures = w.HBox([fig_locus.canvas, fig_vg.canvas], layout=w.Layout(flex_flow="row wrap"))
+    box = _placeholder_box([controls, summary, figures], FLUTTER_PLACEHOLDER)
+    box.add_class("aw-flutter")
+    box.controls = {"system": c_system, "U": c_U, "mu": c_mu, "sigma": c_sigma, "a": c_a, "p": c_p,
+                    "static": c_static}
+    box.figures, box.summary, box.panels = (fig_locus, fig_vg), summary, panels
+    return box

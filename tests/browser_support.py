@@ -21,8 +21,9 @@ CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
          "--disable-component-update", "--disable-sync"]
 
-#: A JavaScript function: a short signature of the pixels of every live (ipympl) figure on the page.
-CANVAS_SIGNATURE = """() => Array.from(document.querySelectorAll('.jupyter-matplotlib-canvas-div')).map(div => {
+#: A JavaScript function: a short signature of the pixels of every live (ipympl) figure on the page
+#: (SCOPE is replaced by a CSS selector: the explorer's box, say).
+CANVAS_SIGNATURE = """() => Array.from(document.querySelectorAll('SCOPE .jupyter-matplotlib-canvas-div')).map(div => {
     const url = div.querySelector('canvas').toDataURL();
     let h = 0;
     for (let i = 0; i < url.length; i += 3) { h = (h * 31 + url.charCodeAt(i)) | 0; }

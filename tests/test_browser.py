@@ -13,6 +13,9 @@ import time
 import pytest
 from browser_support import CANVAS_SIGNATURE, CHROMIUM, ROOT, environment, jupyterlab, launch, voila
 
+EXPLORER = ".aw-explorer"
+FIGURES = CANVAS_SIGNATURE.replace("SCOPE", EXPLORER)
+
 NOTEBOOK = "08-explorer.ipynb"
 APP = "app/explorer.ipynb"
 
@@ -57,18 +60,18 @@ def lab(served):
     server.stop()
 
 
-def summary(page) -> str:
-    return page.locator(".aw-summary").inner_text()
+def summary(page, scope=EXPLORER) -> str:
+    return page.locator(f"{scope} .aw-summary").inner_text()
 
 
 def signature(page) -> str:
-    return page.evaluate(CANVAS_SIGNATURE)
+    return page.evaluate(FIGURES)
 
 
 def wait_for_new_figure(page, old: str, timeout_ms=60_000):
     """Wait until every live figure (the pole map and the Bode plot) differs from `old`."""
     try:
-        page.wait_for_function(f"() => {{ const now = ({CANVAS_SIGNATURE})().split(' '), old = {old!r}.split(' ');"
+        page.wait_for_function(f"() => {{ const now = ({FIGURES})().split(' '), old = {old!r}.split(' ');"
                                " return now.length === old.length && now.every((s, n) => s !== old[n]); }",
                                timeout=timeout_ms)
     except sync_api.TimeoutError:
@@ -76,7 +79,7 @@ def wait_for_new_figure(page, old: str, timeout_ms=60_000):
 
 
 def wait_for_summary(page, words: str, present: bool = True, timeout_ms=60_000):
-    page.wait_for_function(f"() => document.querySelector('.aw-summary').innerText.includes({words!r})"
+    page.wait_for_function(f"() => document.querySelector('{EXPLORER} .aw-summary').innerText.includes({words!r})"
                            f" === {'true' if present else 'false'}", timeout=timeout_ms)
 
 
@@ -84,29 +87,29 @@ def wait_for_explorer(page, timeout_ms=180_000):
     page.wait_for_selector(".widget-slider", timeout=timeout_ms)
     text = page.locator("body").inner_text()
     assert "IntSlider(" not in text and "VBox(" not in text, "a widget is shown as its text fallback"
-    page.wait_for_selector(".aw-summary p", timeout=timeout_ms)
-    page.wait_for_selector(".jupyter-matplotlib-canvas-div canvas", timeout=timeout_ms)
+    page.wait_for_selector(f"{EXPLORER} .aw-summary p", timeout=timeout_ms)
+    page.wait_for_selector(f"{EXPLORER} .jupyter-matplotlib-canvas-div canvas", timeout=timeout_ms)
     # Both live figures drawn (an undrawn canvas has the same signature as a blank one).
-    page.wait_for_function(f"() => new Set(({CANVAS_SIGNATURE})().split(' ')).size === 2", timeout=timeout_ms)
+    page.wait_for_function(f"() => new Set(({FIGURES})().split(' ')).size === 2", timeout=timeout_ms)
 
 
 def exercise_explorer(page):
     """Move the p slider with the keyboard, toggle the static condition: the text and both figures change."""
     text0, image0 = summary(page), signature(page)
     assert "3rd-order model" in text0
-    handle = page.locator(".widget-slider .noUi-handle").first
+    handle = page.locator(f"{EXPLORER} .widget-slider .noUi-handle").first
     handle.focus()
     page.keyboard.press("ArrowRight")                                  # p = 1 -> 2
     wait_for_summary(page, "6th-order")
     wait_for_new_figure(page, image0)
     image1 = signature(page)
-    page.locator(".widget-checkbox input").first.click()                # the static condition on
+    page.locator(f"{EXPLORER} .widget-checkbox input").first.click()                # the static condition on
     wait_for_summary(page, "with the static condition")
     wait_for_new_figure(page, image1)
     assert "stable" in summary(page)
-    assert page.locator(".jupyter-matplotlib").count() == 2, "figures pile up instead of being updated in place"
+    assert page.locator(f"{EXPLORER} .jupyter-matplotlib").count() == 2, "figures pile up, not updated in place"
     image2 = signature(page)
-    page.locator(".widget-checkbox input").first.click()                # and off again
+    page.locator(f"{EXPLORER} .widget-checkbox input").first.click()                # and off again
     wait_for_summary(page, "with the static condition", present=False)
     wait_for_new_figure(page, image2)
 
@@ -116,13 +119,12 @@ ORDERS = {0: "0th-order", 1: "3rd-order", 2: "6th-order", 3: "9th-order", 4: "No
 
 def drag_changes_figure(page):
     """Hold the p slider's handle and drag it: the figures follow before the mouse is released."""
-    track = page.locator(".widget-slider .noUi-target").first.bounding_box()
-    handle = page.locator(".widget-slider .noUi-handle").first
+    track = page.locator(f"{EXPLORER} .widget-slider .noUi-target").first.bounding_box()
+    handle = page.locator(f"{EXPLORER} .widget-slider .noUi-handle").first
     box = handle.bounding_box()
-    readout = page.locator(".widget-slider .widget-readout").first
+    readout = page.locator(f"{EXPLORER} .widget-slider .widget-readout").first
     p0 = int(readout.inner_text())
-    p_max = int(page.evaluate("() => document.querySelector('.widget-slider .noUi-handle')"
-                              ".getAttribute('aria-valuemax')").split(".")[0])
+    p_max = int(handle.get_attribute("aria-valuemax").split(".")[0])
     step = track["width"] / p_max
     x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
     page.mouse.move(x, y)
@@ -134,7 +136,7 @@ def drag_changes_figure(page):
                 break
             before = signature(page)
             page.mouse.move(x + n * step, y, steps=4)
-            page.wait_for_function(f"() => document.querySelector('.widget-slider .widget-readout')"
+            page.wait_for_function(f"() => document.querySelector('{EXPLORER} .widget-slider .widget-readout')"
                                    f".innerText.trim() === '{p0 + n}'", timeout=30_000)
             wait_for_summary(page, ORDERS[p0 + n])                      # the mouse is still held down
             wait_for_new_figure(page, before)
@@ -147,7 +149,7 @@ def drag_changes_figure(page):
 def controls_inside(page, width: int):
     """Every control of the explorer lies fully inside the viewport's width and is not clipped."""
     for selector in (".widget-slider", ".widget-checkbox", ".widget-dropdown"):
-        boxes = page.locator(selector)
+        boxes = page.locator(f"{EXPLORER} {selector}")
         assert boxes.count() >= 1
         for n in range(boxes.count()):
             b = boxes.nth(n).bounding_box()
@@ -162,7 +164,7 @@ def controls_inside(page, width: int):
 
 def figures_fit(page):
     """The figure is at least 600 px wide, or its two panels are stacked."""
-    a, b = (page.locator(".jupyter-matplotlib-canvas-div").nth(n).bounding_box() for n in (0, 1))
+    a, b = (page.locator(f"{EXPLORER} .jupyter-matplotlib-canvas-div").nth(n).bounding_box() for n in (0, 1))
     stacked = b["y"] >= a["y"] + a["height"] - 1
     assert stacked or b["x"] + b["width"] - a["x"] >= 600, (a, b)
     return stacked
@@ -195,7 +197,7 @@ def test_explorer_in_jupyterlab(lab, browser, tmp_path):
         exercise_explorer(page)
         drag_changes_figure(page)
         shot = tmp_path / "explorer.png"
-        page.locator(".widget-vbox").first.screenshot(path=str(shot))
+        page.locator(EXPLORER).first.screenshot(path=str(shot))
         assert shot.stat().st_size > 10_000
         if os.environ.get("AEROWORKBOOK_UPDATE_SCREENSHOT") == "1":
             shutil.copy(shot, ROOT / "notebooks" / "figures" / "explorer.png")
@@ -207,7 +209,7 @@ def test_jupyterlab_at_800px_with_the_file_browser(lab, browser):
     page = open_in_lab(browser, lab, 800, 900, file_browser=True)
     try:
         assert page.locator("#filebrowser").is_visible()
-        page.locator(".widget-slider").first.scroll_into_view_if_needed()
+        page.locator(f"{EXPLORER} .widget-slider").first.scroll_into_view_if_needed()
         controls_inside(page, 800)
         figures_fit(page)
     finally:
@@ -224,8 +226,8 @@ def test_voila_app_page(app, browser):
             assert words not in text, f"the app page shows {words!r}"
         # The controls and the figure on the first screen.
         for selector in (".widget-slider", ".widget-dropdown", ".jupyter-matplotlib-canvas-div"):
-            for n in range(page.locator(selector).count()):
-                b = page.locator(selector).nth(n).bounding_box()
+            for n in range(page.locator(f"{EXPLORER} {selector}").count()):
+                b = page.locator(f"{EXPLORER} {selector}").nth(n).bounding_box()
                 assert b["y"] + b["height"] <= 768 and b["x"] + b["width"] <= 1366, (selector, b)
         exercise_explorer(page)
         drag_changes_figure(page)
@@ -260,3 +262,26 @@ def test_closed_app_pages_leave_at_most_one_kernel(served, browser):
         assert server.kernels() <= 1, f"{server.kernels()} kernels still run after the pages were closed"
     finally:
         server.stop()
+
+
+def test_flutter_explorer_sliders_move_its_root_locus(app, browser):
+    page = browser.new_page(viewport={"width": 1366, "height": 900})
+    flutter = CANVAS_SIGNATURE.replace("SCOPE", ".aw-flutter")
+    try:
+        page.goto(app.url("/"))
+        wait_for_explorer(page)
+        page.get_by_role("tab", name="Flutter").click()
+        page.wait_for_selector(".aw-flutter .aw-summary p", timeout=120_000)
+        page.wait_for_function(f"() => new Set(({flutter})().split(' ')).size === 2", timeout=120_000)
+        assert "flutter at U = 2.184" in summary(page, ".aw-flutter")
+        for n, key in ((0, "ArrowRight"), (2, "ArrowLeft")):      # the speed, then the mass ratio
+            before = page.evaluate(flutter).split(" ")
+            text = summary(page, ".aw-flutter")
+            page.locator(".aw-flutter .widget-slider .noUi-handle").nth(n).focus()
+            for _ in range(5):
+                page.keyboard.press(key)
+            page.wait_for_function(f"() => document.querySelector('.aw-flutter .aw-summary').innerText !== {text!r}",
+                                   timeout=60_000)
+            page.wait_for_function(f"() => ({flutter})().split(' ')[0] !== {before[0]!r}", timeout=60_000)
+    finally:
+        page.close()

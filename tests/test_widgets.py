@@ -182,3 +182,75 @@ def test_widget_wiring_updates_in_place(airfoil_source):
     assert "Theodorsen" in [t.get_text() for t in box.panels.ax_amp.get_legend().get_texts()]
     c["source"].value = "printed Table 1"
     assert len(c["element"].options) == 9 and c["p"].max == 3
+
+
+# ------------------------------------------------------------------ the flutter explorer
+def test_flutter_state_of_the_typical_section_matches_exact_p_k():
+    """The p-k flutter point from the tabulated Theodorsen function is the exact one (notebook 10:
+    U = 2.184, omega = 0.649); the state equation with p = 2 and the static condition 0.3 % low."""
+    from aeroworkbook.flutter import TypicalSection
+
+    s = W.flutter_state("typical section", U=2.0, p=2, static=True)
+    exact = TypicalSection(a=-0.2, e=W.SECTION_E, mu=20.0, r2=W.SECTION_R2, sigma=0.4).flutter_pk(n_scan=41)
+    assert abs(s.flutter_pk.speed / exact.speed - 1) < 1e-4 and abs(s.flutter_pk.frequency - exact.frequency) < 1e-3
+    assert abs(s.flutter_ss.speed / s.flutter_pk.speed - 1 + 0.003) < 0.002
+    assert "p-k with the exact Theodorsen function: flutter at U = 2.184" in s.summary
+    assert "0.3% low" in s.summary and "At U = 2.00 the state equation is stable" in s.summary
+    N = TypicalSection(a=-0.2, e=W.SECTION_E, mu=20.0, r2=W.SECTION_R2, sigma=0.4).aero_model(2, True).order
+    assert s.roots.shape == (40, 2 * 2 + N) and s.pk.shape == (40, 2)
+
+
+def test_flutter_state_reads_the_speed():
+    below = W.flutter_state(U=2.0)
+    above = W.flutter_state(U=2.5)
+    assert np.max(below.current.real) < 0 < np.max(above.current.real)
+    assert "oscillatory root has crossed (flutter)" in above.summary
+    assert below.roots is above.roots                      # the loci are not recomputed for a new speed
+
+
+def test_flutter_sliders_move_the_root_locus():
+    base = W.flutter_state()
+    for change in ({"mu": 40.0}, {"sigma": 0.6}, {"a": -0.3}, {"p": 1}, {"static": False}):
+        other = W.flutter_state(**change)
+        a, b = np.sort_complex(other.roots[-1]), np.sort_complex(base.roots[-1])
+        assert a.shape != b.shape or not np.allclose(a, b), change
+
+
+def test_flutter_state_of_the_wing_and_an_unstable_model():
+    s = W.flutter_state("AR = 6 wing", U=3.0, p=2, static=True)
+    assert "vortex method" in s.reference and s.pk.shape[1] == 3
+    assert abs(s.flutter_ss.speed / s.flutter_pk.speed - 1) < 0.01          # notebook 10: within 0.3 %
+    bad = W.flutter_state("AR = 6 wing", U=3.0, p=1, static=True)        # Table 2c's kind: unstable alone
+    assert not bad.aero_stable and bad.flutter_ss is None
+    assert "unstable by itself" in bad.summary
+
+
+def test_flutter_state_bad_input():
+    with pytest.raises(ValueError, match="system must be one of"):
+        W.flutter_state("glider")
+    with pytest.raises(ValueError, match="U must be a positive speed"):
+        W.flutter_state(U=-1.0)
+    with pytest.raises(ValueError, match="p must be at most 3"):
+        W.flutter_state("AR = 6 wing", p=4)
+    with pytest.raises(ValueError, match="static must be True or False"):
+        W.flutter_state(static="yes")
+    with pytest.raises(ValueError, match="mu"):
+        W.flutter_state(mu=float("nan"))
+
+
+def test_flutter_widget_updates_in_place():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    box = W.flutter_explorer()
+    assert repr(box) == W.FLUTTER_PLACEHOLDER
+    c = box.controls
+    locus = box.panels.locus.get_xydata().copy()
+    text = box.summary.value
+    c["U"].value = 2.5                                      # the speed: only the markers move
+    assert box.summary.value != text and np.array_equal(box.panels.locus.get_xydata(), locus)
+    assert box.panels.speed_lines[0].get_xdata()[0] == 2.5
+    c["mu"].value = 40.0                                    # the structure: a new locus
+    assert not np.array_equal(box.panels.locus.get_xydata(), locus)
+    c["system"].value = "AR = 6 wing"
+    assert c["mu"].disabled and c["p"].max == 3 and "vortex method" in box.summary.value
