@@ -195,12 +195,12 @@ def test_explorer_in_jupyterlab(lab, browser, tmp_path):
     page = open_in_lab(browser, lab, 1400, 1000)
     try:
         exercise_explorer(page)
-        drag_changes_figure(page)
-        shot = tmp_path / "explorer.png"
+        shot = tmp_path / "explorer.png"                       # p = 2, as the notebook's picture shows
         page.locator(EXPLORER).first.screenshot(path=str(shot))
         assert shot.stat().st_size > 10_000
         if os.environ.get("AEROWORKBOOK_UPDATE_SCREENSHOT") == "1":
             shutil.copy(shot, ROOT / "notebooks" / "figures" / "explorer.png")
+        drag_changes_figure(page)
     finally:
         page.close()
 
