@@ -20,13 +20,11 @@ from pathlib import Path
 from urllib.parse import unquote, urldefrag, urlsplit
 
 import pytest
+from browser_support import CHROMIUM, launch
 
 ROOT = Path(__file__).resolve().parents[1]
 BUILD = ROOT / "book" / "build.py"
 NOTEBOOKS = ROOT / "notebooks"
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync"]
 
 _spec = importlib.util.spec_from_file_location("book_build", BUILD)
 book_build = importlib.util.module_from_spec(_spec)
@@ -138,7 +136,7 @@ def test_run_it_yourself_gives_the_quick_start_and_every_command(book):
     assert {"lab", "test", "book"} <= {cmd.split()[2] for cmd, _ in commands}
     for cmd, _ in commands:
         assert f'<span class="pre">{cmd.split()[-1]}</span>' in page, f"{cmd} is not on 'Run it yourself'"
-    for needed in ("bash workbook.sh lab", "bash workbook.sh test", "environment.yml", "voila"):
+    for needed in ("bash workbook.sh lab", "bash workbook.sh test", "environment.yml", "Voila"):
         assert needed in re.sub(r"<[^>]+>", "", page), f"'Run it yourself' does not say {needed}"
 
 
@@ -193,7 +191,7 @@ def test_every_solution_is_folded(book):
     order, _ = book_build.reading_order(NOTEBOOKS)
     for name in order:
         page = (book / f"{name}.html").read_text()
-        folded = page.count('<details class="admonition hide aw-solution">') + len(
+        folded = page.count('<details class="admonition hide above-input aw-solution">') + len(
             re.findall(r'<div class="cell tag_solution[^"]*"[^>]*>\s*<details class="admonition hide', page))
         assert folded == solution_count(name), f"{name}: {solution_count(name)} solution cells, {folded} folded"
 
@@ -201,7 +199,8 @@ def test_every_solution_is_folded(book):
 def test_toy_solutions_and_widgets(toy):
     html, _ = toy
     page = (html / "01-toy.html").read_text()
-    text_solution = page.split('<details class="admonition hide aw-solution">', 1)[1].split("</details>", 1)[0]
+    fold = '<details class="admonition hide above-input aw-solution">'
+    text_solution = page.split(fold, 1)[1].split("</details>", 1)[0]
     assert "The answer is" in text_solution
     assert re.search(r'<div class="cell tag_solution[^"]*"[^>]*>\s*<details class="admonition hide', page)
     assert "Show the solution" in page
@@ -226,7 +225,7 @@ def browser():
     sync_api = pytest.importorskip("playwright.sync_api",
                                    reason="Python playwright is not installed (pip install playwright)")
     with sync_api.sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=FLAGS)
+        b = launch(p)
         yield b
         b.close()
 
@@ -302,9 +301,12 @@ def check_solutions(page, where: str) -> int:
         fold = folds.nth(i)
         assert fold.get_attribute("open") is None, f"{where}: solution {i + 1} is open"
         body = fold.locator(":scope > :not(summary)").first
+        show, hide = fold.locator(":scope > summary > p.collapsed"), fold.locator(":scope > summary > p.expanded")
         assert not body.is_visible(), f"{where}: solution {i + 1} is visible before it is opened"
+        assert show.is_visible() and not hide.is_visible(), f"{where}: solution {i + 1}: its label is wrong"
         fold.locator(":scope > summary").click()
         assert body.is_visible(), f"{where}: solution {i + 1} does not open"
+        assert hide.is_visible() and not show.is_visible(), f"{where}: solution {i + 1}: its label does not change"
     return folds.count()
 
 
