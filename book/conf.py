@@ -33,6 +33,7 @@ html_theme = "sphinx_book_theme"
 html_title = "Miyazawa & Washizu (1983): a workbook"
 html_static_path = ["_static"]
 html_css_files = ["aw-book.css"]
+html_js_files = ["aw-search.js"]        # MathJax for the TeX that search results quote
 html_extra_path = ["extra"]             # index.html: opens the start page
 html_last_updated_fmt = None
 html_copy_source = False

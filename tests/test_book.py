@@ -375,3 +375,19 @@ def test_toy_book_in_a_browser(toy, browser):
     problems, opened, solutions = check_site(html, browser)
     assert not problems, "\n".join(problems)
     assert solutions == 2
+
+
+def test_search_results_typeset_the_tex_they_quote(toy, browser):
+    html, _ = toy
+    site = Site(html, browser)
+    try:
+        page = site.open("search.html?q=slope")
+        page.wait_for_function("() => (document.querySelector('#search-results') || {}).innerText"
+                               " && document.querySelector('#search-results').innerText.includes('A toy chapter')")
+        page.wait_for_selector("#search-results mjx-container", timeout=20_000)
+        page.wait_for_timeout(500)
+        text = page.locator("#search-results").inner_text()
+        assert not [raw for raw in RAW_TEX if raw in text], text
+        assert not site.problems, "\n".join(site.problems)
+    finally:
+        site.close()

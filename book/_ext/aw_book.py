@@ -1,10 +1,12 @@
-"""Two additions for the workbook's book.
+"""Additions for the workbook's book.
 
 * ``:::{solution}`` (book/build.py wraps the markdown cells tagged ``solution`` in it) renders as
   MyST-NB's hidden code cells do: closed until the reader opens it.
 * Display equations that break lines keep their ``\\tag``: Sphinx wraps a display with ``\\\\`` in
   ``split``, where MathJax refuses ``\\tag``; an equation with its own environment is passed on as
   written, and a bare multi-line one gets ``split`` with its tag outside.
+* MathJax is loaded on every page, so the search page (_static/aw-search.js) typesets the TeX
+  that its results quote.
 """
 
 import re
@@ -71,4 +73,5 @@ def setup(app):
     app.add_node(solution, html=(visit_solution, depart_solution))
     app.add_directive("solution", SolutionDirective)
     app.add_transform(KeepEquationTags)
+    app.set_html_assets_policy("always")     # MathJax on every page: search results quote TeX too
     return {"parallel_read_safe": True, "parallel_write_safe": True}
