@@ -50,7 +50,7 @@ def test_wrong_answers_are_rejected_with_a_sentence(exercise):
     kind, answer = exercise.kind, exercise.answer
     if isinstance(kind, (checking.Choice, checking.ChoiceSet)):
         options = list(kind.options)
-        if isinstance(kind, checking.Choice):
+        if type(kind) is checking.Choice:
             wrong = [[o for o in options if o != answer][0]]
         else:
             wrong = [sorted(set(answer) ^ {options[0]}), sorted(set(options) - set(answer))]
@@ -101,6 +101,16 @@ def test_teacher_rules_on_pole_sets_and_matrices():
     stable = aw.exercises.find("unstable_settings")
     assert stable.check([s.upper() for s in stable.answer])                  # case does not matter
     assert "not one of the options" in repr(stable.check(["p = 4"]))
+
+
+def test_a_single_choice():
+    ex = checking.Exercise("xx", "stability", "Is Table 2c stable?", checking.Choice(("stable", "unstable")),
+                           lambda: "stable" if aw.paper.table2()["2c"].is_stable() else "unstable",
+                           lambda ref: f"{ref}: a pole in the right half plane", "look at the poles of Table 2c",
+                           lambda: [("stable", "one pole of 2c has a positive real part")])
+    assert ex.check(" Unstable ") and repr(ex.check("unstable")).startswith("Correct. Unstable: a pole")
+    assert repr(ex.check("stable")) == "Not yet. One pole of 2c has a positive real part."
+    assert "not one of the options" in repr(ex.check("maybe")) and "as text" in repr(ex.check(1))
 
 
 def test_checks_are_reachable_by_name():

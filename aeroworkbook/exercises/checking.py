@@ -53,7 +53,8 @@ def _sentence(text: str) -> str:
     text = text.strip()
     words = text.split(" ", 2)
     symbol = len(words) > 1 and words[1] in ("=", "<", ">", "<=", ">=")     # "nu = ...", "p = 1, ..."
-    if len(words[0]) > 1 and words[0].isalpha() and words[0].islower() and not symbol:
+    first = words[0].rstrip(":;,")
+    if len(first) > 1 and first.isalpha() and first.islower() and not symbol:
         text = text[:1].upper() + text[1:]
     return text if text.endswith((".", "?", "!")) else text + "."
 
@@ -297,29 +298,34 @@ class Choice(Kind):
 
     options: tuple
 
+    def _listed(self) -> str:
+        return ", ".join(repr(o) for o in self.options)
+
     def describe(self) -> str:
-        return "one of " + ", ".join(repr(o) for o in self.options)
+        return "one of " + self._listed()
+
+    def _option(self, item):
+        """The option `item` names, or a Feedback saying it names none."""
+        for option in self.options:
+            if isinstance(item, str) and _key(option) == _key(item):
+                return option
+        return not_yet(f"{item!r} is not one of the options: {self._listed()}")
 
     def parse(self, answer):
         if not isinstance(answer, str):
-            return not_yet(f"give one of {', '.join(repr(o) for o in self.options)} (as text); got {answer!r}")
-        for option in self.options:
-            if _key(option) == _key(answer):
-                return option
-        return not_yet(f"{answer!r} is not one of the options: {', '.join(repr(o) for o in self.options)}")
+            return not_yet(f"give one of {self._listed()} (as text); got {answer!r}")
+        return self._option(answer)
 
     def agrees(self, value, reference, digits) -> bool:
         return value == reference
 
 
 @dataclass
-class ChoiceSet(Kind):
+class ChoiceSet(Choice):
     """A set of `options` (a list of text, in any order; an empty list if none applies)."""
 
-    options: tuple
-
     def describe(self) -> str:
-        return "a list of some of " + ", ".join(repr(o) for o in self.options)
+        return "a list of some of " + self._listed()
 
     def parse(self, answer):
         if isinstance(answer, str):
@@ -327,14 +333,10 @@ class ChoiceSet(Kind):
         try:
             items = list(answer)
         except TypeError:
-            return not_yet(f"give a list of some of {', '.join(repr(o) for o in self.options)}; got {answer!r}")
-        chosen = set()
-        for item in items:
-            match = [o for o in self.options if isinstance(item, str) and _key(o) == _key(item)]
-            if not match:
-                return not_yet(f"{item!r} is not one of the options: {', '.join(repr(o) for o in self.options)}")
-            chosen.add(match[0])
-        return frozenset(chosen)
+            return not_yet(f"give a list of some of {self._listed()}; got {answer!r}")
+        chosen = [self._option(item) for item in items]
+        wrong = [c for c in chosen if isinstance(c, Feedback)]
+        return wrong[0] if wrong else frozenset(chosen)
 
     def agrees(self, value, reference, digits) -> bool:
         return value == frozenset(reference)

@@ -44,7 +44,7 @@ roger_steady_error = Exercise(
     "of our lattice at k = 0: the largest entry of |A_Roger(0) - data.steady()| over the largest |data.steady()|, "
     "to 2 significant figures (a fraction).",
     Number(2), lambda: float(_roger_steady()[0]),
-    lambda ref: (f"{ref:.2g}, that is {ref:.2%}: a least-squares fit is close at k = 0 only as far as its lowest "
+    lambda ref: (f"{ref:#.2g}, that is {ref:.2%}: a least-squares fit is close at k = 0 only as far as its lowest "
                  f"frequency allows; the Markov model with the static condition is exact there by construction, "
                  f"without it off by {_roger_steady()[1]:.2%}"),
     "evaluate the fit at k = 0 with candidates['Roger, lags 0.2, 0.6'].frequency_response(np.array([0.0]))[0], "
@@ -90,7 +90,7 @@ fast_pulse_error = Exercise(
     f"For the flap pulse twice as fast (T = {T_FAST:g}, same shape), the third-order model's largest error in the "
     "torsion force against the lattice, relative to that force's peak, to 2 significant figures (a fraction).",
     Number(2), lambda: float(_fast_pulse()[1][1]),
-    lambda ref: (f"{ref:.2g}, that is {ref:.1%} (nonmemory part alone: {_fast_pulse()[0][1]:.1%}): a faster motion "
+    lambda ref: (f"{ref:#.2g}, that is {ref:.1%} (nonmemory part alone: {_fast_pulse()[0][1]:.1%}): a faster motion "
                  "is carried more by the nonmemory terms, which the model keeps exactly, so the memory's error "
                  "weighs less"),
     "rerun section 2's cells with pulse(t, d, duration=4.0) in place of 8 (both for the lattice and for aw.simulate), "

@@ -104,7 +104,7 @@ static_residual = Exercise(
     "The residual H F^-1 G + int Phi dt of Eq. (28) for the sixth-order model WITHOUT the static condition "
     "(Table 2b), a 3 x 3 matrix, to 2 significant figures of its largest entry.",
     Array((3, 3), 2), _residual,
-    lambda ref: (f"its largest entry is {np.abs(ref).max():.2g}: without the static condition nothing ties "
+    lambda ref: (f"its largest entry is {np.abs(ref).max():#.2g}: without the static condition nothing ties "
                  "H F^-1 G to -int Phi dt; with it (Table 2d) the residual is zero to round-off"),
     "build the model with static=False, compute model.H @ np.linalg.solve(model.F, model.G) and subtract Table 1's "
     "-int Phi dt (data.minus_int_phi); if you got zeros, you built the model with the static condition",

@@ -81,7 +81,7 @@ low_k_error = Exercise(
     "vortex method on k = np.logspace(-2, -1, 21), relative to the largest |A_12| there, to 2 significant figures "
     "(as a fraction, 0.01 for 1 %).",
     Number(2), lambda: float(_low_k()[(2, True)][0]),
-    lambda ref: (f"{ref:.2g}, that is {ref:.1%}: the error table's 'k <= 0.1' column for this model and element, "
+    lambda ref: (f"{ref:#.2g}, that is {ref:.2%}: the error table's 'k <= 0.1' column for this model and element, "
                  "on a finer grid of k"),
     "A = aw.build_model(data, 2, static=True).frequency_response(k)[:, 0, 1] and A_ref = vlm.harmonic(...)[:, 0, 1]; "
     "then np.abs(A - A_ref).max() / np.abs(A_ref).max()",
