@@ -7,7 +7,7 @@ from functools import lru_cache
 import numpy as np
 
 from .checking import Exercise, Number
-from .realization import _build
+from .realization import build_quietly
 
 NOTEBOOK = "11-competing-approximations-and-time-domain"
 
@@ -33,7 +33,7 @@ def _roger_steady():
     target = data.steady()
     scale = np.abs(target).max()
     at_zero = fit.frequency_response(np.array([0.0]))[0]
-    plain = _build(data, 2)
+    plain = build_quietly(data, 2)
     return (np.abs(at_zero - target).max() / scale, np.abs(plain.steady() - target).max() / scale,
             np.abs(at_zero - target).max())
 
@@ -80,7 +80,7 @@ def _fast_pulse():
     Q[:, 2], Qd[:, 2], Qdd[:, 2] = _pulse(ts), _pulse(ts, 1), _pulse(ts, 2)
     errors = {}
     for p in (0, 1, 2):
-        f = simulate(_build(data, p), ts, Q, Qd, Qdd)[1::2]
+        f = simulate(build_quietly(data, p), ts, Q, Qd, Qdd)[1::2]
         errors[p] = np.abs(f - f_lattice).max(axis=0) / np.abs(f_lattice).max(axis=0)
     return errors
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .checking import Array, Exercise, Number, WholeNumber
-from .realization import _model, _table1
+from .realization import table1, table1_model
 
 NOTEBOOK = "04-frequency-domain-and-asymptotic-series"
 
@@ -26,11 +26,11 @@ K_EX = 0.5
 
 
 def _A12():
-    return complex(_model(2).frequency_response([K_EX])[0, 0, 1])
+    return complex(table1_model(2).frequency_response([K_EX])[0, 0, 1])
 
 
 def _A12_slips():
-    m = _model(2)
+    m = table1_model(2)
     jk = 1j * K_EX
     memory = (m.H @ np.linalg.solve(jk * np.eye(m.order) - m.F, m.G))[0, 1]
     plus_F = (m.H @ np.linalg.solve(jk * np.eye(m.order) + m.F, m.G))[0, 1]
@@ -54,8 +54,8 @@ model_response = Exercise(
 
 
 def _first_unmatched():
-    m = _model(1)
-    return float((m.H @ m.F @ m.F @ m.G - _table1().markov[2])[0, 0])
+    m = table1_model(1)
+    return float((m.H @ m.F @ m.F @ m.G - table1().markov[2])[0, 0])
 
 
 first_unmatched = Exercise(
@@ -67,7 +67,7 @@ first_unmatched = Exercise(
                  "the series at (jk)^-3"),
     "compute H @ F @ F @ G for aw.build_model(data, 1) and subtract data.markov[2]",
     lambda: [(-_first_unmatched(), "the sign: the model's coefficient minus the true one"),
-             (float((_model(1).H @ _model(1).F @ _model(1).F @ _model(1).G)[0, 0]),
+             (float((table1_model(1).H @ table1_model(1).F @ table1_model(1).F @ table1_model(1).G)[0, 0]),
               "that is H F^2 G itself; subtract Phi''(0+) of Table 1")],
 )
 

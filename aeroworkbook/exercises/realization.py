@@ -11,13 +11,14 @@ from .checking import Array, Exercise, PoleSet, WholeNumber
 NOTEBOOK = "03-augmented-system-and-realization"
 
 
-def _table1():
+def table1():
+    """The printed Table 1."""
     from .. import paper
 
     return paper.table1()
 
 
-def _build(data, p, static=False):
+def build_quietly(data, p, static=False):
     """build_model without the conditioning warning, which the notebooks teach where it belongs."""
     from ..model import build_model
     from ..realization import IllConditionedWarning
@@ -27,8 +28,9 @@ def _build(data, p, static=False):
         return build_model(data, p, static)
 
 
-def _model(p, static=False):
-    return _build(_table1(), p, static)
+def table1_model(p, static=False):
+    """The model of degree p from the printed Table 1."""
+    return build_quietly(table1(), p, static)
 
 
 def _markov_count():
@@ -53,13 +55,13 @@ markov_count = Exercise(
 def _S1():
     from ..realization import hankel, markov_sequence
 
-    return hankel(markov_sequence(_table1(), p=2), p=2, shift=1)
+    return hankel(markov_sequence(table1(), p=2), p=2, shift=1)
 
 
 def _S0():
     from ..realization import hankel, markov_sequence
 
-    return hankel(markov_sequence(_table1(), p=2), p=2, shift=0)
+    return hankel(markov_sequence(table1(), p=2), p=2, shift=0)
 
 
 hankel_S1 = Exercise(
@@ -75,7 +77,7 @@ hankel_S1 = Exercise(
 
 
 def _p1_poles():
-    return _model(1).poles()
+    return table1_model(1).poles()
 
 
 p1_poles = Exercise(
@@ -86,17 +88,17 @@ p1_poles = Exercise(
     lambda ref: (f"the poles are {np.array2string(np.sort_complex(ref), precision=4)}: a complex pair and a fast "
                  "real pole, all stable, as in Table 2a"),
     "compute F = np.linalg.solve(data.markov[0], data.markov[1]) (Eq. 19 with p = 1) and take np.linalg.eigvals(F)",
-    lambda: [(np.linalg.eigvals(_table1().markov[1]),
+    lambda: [(np.linalg.eigvals(table1().markov[1]),
               "these are the eigenvalues of Phi'(0+) alone: F = S0^-1 S1 needs S0 = Phi(0) too"),
-             (np.linalg.eigvals(np.linalg.solve(_table1().markov[1], _table1().markov[0])),
+             (np.linalg.eigvals(np.linalg.solve(table1().markov[1], table1().markov[0])),
               "these are the eigenvalues of Phi'(0+)^-1 Phi(0), which is F^-1: the poles' reciprocals"),
-             (np.linalg.eigvals(_table1().markov[0]), "these are the eigenvalues of Phi(0); F is Phi(0)^-1 Phi'(0+)")],
+             (np.linalg.eigvals(table1().markov[0]), "these are the eigenvalues of Phi(0); F is Phi(0)^-1 Phi'(0+)")],
 )
 
 
 def _residual():
-    plain = _model(2)
-    return plain.H @ np.linalg.solve(plain.F, plain.G) - _table1().minus_int_phi
+    plain = table1_model(2)
+    return plain.H @ np.linalg.solve(plain.F, plain.G) - table1().minus_int_phi
 
 
 static_residual = Exercise(
@@ -108,7 +110,7 @@ static_residual = Exercise(
                  "H F^-1 G to -int Phi dt; with it (Table 2d) the residual is zero to round-off"),
     "build the model with static=False, compute model.H @ np.linalg.solve(model.F, model.G) and subtract Table 1's "
     "-int Phi dt (data.minus_int_phi); if you got zeros, you built the model with the static condition",
-    lambda: [(_model(2).H @ np.linalg.solve(_model(2).F, _model(2).G) + _table1().minus_int_phi,
+    lambda: [(table1_model(2).H @ np.linalg.solve(table1_model(2).F, table1_model(2).G) + table1().minus_int_phi,
               "Table 1 prints -int Phi dt: H F^-1 G + int Phi dt = H F^-1 G - data.minus_int_phi"),
              (-_residual(), "the sign: the residual is H F^-1 G minus Table 1's -int Phi dt, not the other way round")],
 )

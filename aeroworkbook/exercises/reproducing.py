@@ -7,7 +7,7 @@ from functools import lru_cache
 import numpy as np
 
 from .checking import Exercise, Number
-from .realization import _build
+from .realization import build_quietly
 
 NOTEBOOK = "07-reproducing-the-example"
 
@@ -70,7 +70,7 @@ def _low_k():
     A_ref = harmonic(example.wing(), paper_modes(), K_LOW)[:, 0, 1]
     errors = {}
     for p, static in ((2, True), (2, False), (1, False)):
-        A = _build(data, p, static).frequency_response(K_LOW)[:, 0, 1]
+        A = build_quietly(data, p, static).frequency_response(K_LOW)[:, 0, 1]
         errors[(p, static)] = (np.abs(A - A_ref).max() / np.abs(A_ref).max(), np.abs((A - A_ref) / A_ref).max())
     return errors
 

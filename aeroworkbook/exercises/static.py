@@ -5,13 +5,13 @@ from __future__ import annotations
 import numpy as np
 
 from .checking import Array, Exercise
-from .realization import _model, _table1
+from .realization import table1, table1_model
 
 NOTEBOOK = "05-static-condition"
 
 
 def _steady():
-    return _table1().steady()
+    return table1().steady()
 
 
 steady_force = Exercise(
@@ -22,20 +22,20 @@ steady_force = Exercise(
     lambda ref: ("A0 + int Phi dt = A0 - (-int Phi dt); its first column is zero because the bending mode has no "
                  "slope, so a steady bending deflection makes no downwash (A7)"),
     "Eq. (26): A0 + int Phi dt, where Table 1 prints -int Phi dt (data.minus_int_phi)",
-    lambda: [(_table1().A0 + _table1().minus_int_phi, "Table 1 prints -int Phi dt: subtract it from A0"),
-             (_table1().A0, "A0 alone is the force at t = 0+; the memory adds int Phi dt as t grows")],
+    lambda: [(table1().A0 + table1().minus_int_phi, "Table 1 prints -int Phi dt: subtract it from A0"),
+             (table1().A0, "A0 alone is the force at t = 0+; the memory adds int Phi dt as t grows")],
 )
 
 
 def _model_column():
-    m = _model(1)
+    m = table1_model(1)
     q = np.array([0.0, 1.0, 0.0])
     z = -np.linalg.solve(m.F, m.G @ q)            # z' = F z + G q = 0
     return m.A0 @ q + m.H @ z                     # Eq. (15) at rest
 
 
 def _model_column_slips():
-    m, q = _model(1), np.array([0.0, 1.0, 0.0])
+    m, q = table1_model(1), np.array([0.0, 1.0, 0.0])
     return [(_steady() @ q, "that is the system's steady force (26), which only the model WITH the static condition "
                             "reproduces; this model has none"),
             (m.A0 @ q + m.H @ np.linalg.solve(m.F, m.G @ q), "the sign of z: at rest F z + G q = 0, so z = -F^-1 G q"),
