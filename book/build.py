@@ -191,7 +191,7 @@ def main(argv=None) -> None:
     html = args.out.resolve() / "html"
     print(f"book: {len(order)} notebooks + 'Run it yourself' in {time.perf_counter() - t0:.1f} s -> "
           f"{html / 'index.html'}")
-    print(f"book: to read it, open that file, or serve it: python -m http.server -d {html} -b 127.0.0.1")
+    print(f"book: to read it, open that file, or serve it: python3 -m http.server -d {html} -b 127.0.0.1")
 
 
 if __name__ == "__main__":
