@@ -6,6 +6,7 @@
 #   bash workbook.sh app       the explorer as a web app (Voila), app/explorer.ipynb
 #   bash workbook.sh test      run every test: ruff, the unit tests and strict nbval on the notebooks
 #   bash workbook.sh execute   re-execute every notebook in place (after a change that moves a number)
+#   bash workbook.sh student DIR   write the student edition to DIR: the notebooks without their solution cells
 #   bash workbook.sh book      build the HTML book from the executed notebooks into build/book/html
 #   bash workbook.sh setup     only create or update the environment
 # The environment is (re)installed only when requirements.txt or pyproject.toml change.
@@ -90,6 +91,15 @@ case "$cmd" in
         MPLBACKEND=module://matplotlib_inline.backend_inline \
             "$VENV/bin/jupyter" nbconvert --to notebook --execute --inplace \
             --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.kernel_name=python3 "${notebooks[@]}" "$@" ;;
+    student)
+        [ $# -eq 1 ] || die "usage: bash workbook.sh student DIR (the folder for the student edition)"
+        setup
+        mkdir -p "$1"
+        # nbconvert's own tag-based removal: every cell tagged 'solution' goes; the rest, outputs included, stays.
+        "$VENV/bin/jupyter" nbconvert --to notebook --log-level=WARN \
+            --TagRemovePreprocessor.enabled=True --TagRemovePreprocessor.remove_cell_tags=solution \
+            --output-dir "$1" notebooks/[0-9][0-9]-*.ipynb
+        echo "workbook.sh: the student edition is in $1 (run it with the package installed: pip install $(pwd))" >&2 ;;
     book)
         setup
         exec "$PY" book/build.py "$@" ;;
