@@ -17,7 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.linalg import logm
+from scipy.linalg import expm, logm
 
 from . import validation as _v
 from .aerodata import AeroData
@@ -178,8 +178,6 @@ def era(t, phi, order: int, data, rows: int | None = None):
     ValueError where `order` exceeds the rank of the Hankel matrix, or puts a discrete pole on the
     negative real axis (which no real continuous-time model of that order has).
     """
-    from scipy.linalg import expm
-
     if not isinstance(data, AeroData):
         raise TypeError(f"data must be an AeroData (it gives the nonmemory part); got {type(data).__name__}")
     order = _v.integer("order", order, minimum=1)

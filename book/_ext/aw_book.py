@@ -1,10 +1,12 @@
-"""Two additions for the workbook's book.
+"""Additions for the workbook's book.
 
 * ``:::{solution}`` (book/build.py wraps the markdown cells tagged ``solution`` in it) renders as
   MyST-NB's hidden code cells do: closed until the reader opens it.
 * Display equations that break lines keep their ``\\tag``: Sphinx wraps a display with ``\\\\`` in
   ``split``, where MathJax refuses ``\\tag``; an equation with its own environment is passed on as
   written, and a bare multi-line one gets ``split`` with its tag outside.
+* MathJax is loaded on every page, so the search page (_static/aw-search.js) typesets the TeX
+  that its results quote.
 """
 
 import re
@@ -32,14 +34,17 @@ class SolutionDirective(Directive):
 
 
 def visit_solution(self, node):
-    # The markup of MyST-NB's hidden code cells, so both kinds of solution look and work alike.
-    self.body.append('<details class="admonition hide aw-solution">\n<summary aria-label="Toggle the solution">\n'
+    # The markup of MyST-NB's hidden code cells (its style sheet keys on it), so both kinds of solution
+    # look and work alike.
+    self.body.append('<div class="cell docutils container aw-solution-cell">\n'
+                     '<details class="admonition hide above-input aw-solution">\n'
+                     '<summary aria-label="Toggle the solution">\n'
                      '<p class="collapsed admonition-title">Show the solution</p>\n'
                      '<p class="expanded admonition-title">Hide the solution</p>\n</summary>\n')
 
 
 def depart_solution(self, node):
-    self.body.append("</details>\n")
+    self.body.append("</details>\n</div>\n")
 
 
 def tagged_display(tex: str) -> str | None:
@@ -68,4 +73,5 @@ def setup(app):
     app.add_node(solution, html=(visit_solution, depart_solution))
     app.add_directive("solution", SolutionDirective)
     app.add_transform(KeepEquationTags)
+    app.set_html_assets_policy("always")     # MathJax on every page: search results quote TeX too
     return {"parallel_read_safe": True, "parallel_write_safe": True}
