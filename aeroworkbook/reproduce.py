@@ -2,10 +2,10 @@
 
     python -m aeroworkbook reproduce --out DIR [--format png|pdf|svg]
 
-Everything is computed before anything is written, and each file is written once, atomically
-(a temporary file beside it, then a rename), so an interrupted or failed run leaves either the
-complete file or none.  What the files hold (the wing, the data, the models, the figures) is set
-up in `aeroworkbook.example`.
+Everything is computed before anything is written; each file is written once, to a temporary file
+beside it, and the files are renamed into place only when all of them are complete, so an
+interrupted or failed run leaves the directory as it was.  What the files hold (the wing, the
+data, the models, the figures) is set up in `aeroworkbook.example`.
 """
 
 from __future__ import annotations
@@ -65,27 +65,59 @@ def _check_targets(out: Path, names) -> None:
             raise ValueError(f"cannot write {str(path)!r}: it exists and is not a regular file")
 
 
+def _file_mode() -> int:
+    """0666 less the process's umask: the mode `open()` would have given (mkstemp's file is 0600)."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
+def _stage(path: Path, write) -> Path:
+    """write(tmp) on a new temporary file beside `path`, given the usual mode; returns tmp.
+
+    On any failure, Ctrl-C included, the temporary file is removed."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
+    os.close(fd)
+    try:
+        write(Path(tmp))
+        os.chmod(tmp, _file_mode())
+    except BaseException:
+        _remove(tmp)
+        raise
+    return Path(tmp)
+
+
+def _remove(tmp) -> None:
+    try:
+        os.unlink(tmp)
+    except OSError:
+        pass
+
+
+def _commit(staged) -> list:
+    """Rename every staged (tmp, path) into place; on a failure remove the temporary files left."""
+    done = []
+    try:
+        for tmp, path in staged:
+            os.replace(tmp, path)
+            done.append(path)
+    except BaseException:
+        for tmp, _ in staged[len(done):]:
+            _remove(tmp)
+        raise
+    return done
+
+
 def atomic_write(path, write) -> Path:
     """Call write(tmp) on a temporary path beside `path`, then rename it to `path` (atomic on POSIX).
 
     On any failure, Ctrl-C included, the temporary file is removed and `path` is left as it was.
     """
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
-    os.close(fd)
-    try:
-        write(Path(tmp))
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-    return path
+    return _commit([(_stage(path, write), path)])[0]
 
 
-def _write_csv(path: Path, columns, rows) -> Path:
+def _csv_writer(columns, rows):
     def write(tmp):
         with tmp.open("w", newline="", encoding="utf-8") as fh:
             writer = csv.DictWriter(fh, fieldnames=columns)
@@ -94,7 +126,11 @@ def _write_csv(path: Path, columns, rows) -> Path:
                 writer.writerow({key: (f"{val:.6g}" if isinstance(val, (float, np.floating)) else val)
                                  for key, val in row.items()})
 
-    return atomic_write(path, write)
+    return write
+
+
+def _write_csv(path: Path, columns, rows) -> Path:
+    return atomic_write(path, _csv_writer(columns, rows))
 
 
 def write_table1(out, lattice_data) -> Path:
@@ -113,34 +149,60 @@ def write_table2(out, data=None, lattice_data=None) -> Path:
     return _write_csv(out / "table2.csv", example.TABLE2_COLUMNS, rows)
 
 
-def write_figures(out, result, fmt: str = "png", progress=None) -> list:
-    """Write fig2 .. fig6 in `fmt` into `out`: the paper's Bode plots from a `vlm.LatticeResult`."""
-    import matplotlib
+def _check_result(result):
+    from .vlm import LatticeResult
 
-    _check_format(fmt)
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
+    if not isinstance(result, LatticeResult):
+        raise TypeError(f"result must be a vlm.LatticeResult (example.lattice() or vlm.lattice_result(...)), which "
+                        f"holds the lattice for the harmonic reference; got {type(result).__name__}")
 
-    from . import plotting
 
-    out = check_out_dir(out)
-    plotting.use_style()
+def _figure_curves(result, progress=None) -> list:
+    """The FigureCurves of Figs. 2-6 from a `vlm.LatticeResult`: the models and the harmonic reference."""
+    _check_result(result)
     if progress:
         progress(f"harmonic solution (the vortex method) at {example.REFERENCE_K.size} frequencies on "
                  f"{result.lattice!r}")
     A_ref = result.harmonic(example.REFERENCE_K)
     models = example.models(result.data)
-    curves = [example.figure_curves(number, models, result.data, example.FIGURE_K, example.REFERENCE_K, A_ref)
-              for number in example.FIGURES]
-    paths = []
-    for number, figure in zip(example.FIGURES, curves):
-        fig = plotting.paper_figure(figure)
-        try:
-            path = atomic_write(out / f"fig{number}.{fmt}", lambda tmp, fig=fig: fig.savefig(tmp, format=fmt))
-        finally:
-            plt.close(fig)
-        paths.append(path)
-        if progress:
+    return [example.figure_curves(number, models, result.data, example.FIGURE_K, example.REFERENCE_K, A_ref)
+            for number in example.FIGURES]
+
+
+def _stage_figures(out: Path, curves, fmt: str) -> list:
+    """Render each figure into a staged temporary file: [(tmp, path)], nothing renamed yet."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    from . import plotting
+
+    plotting.use_style()
+    staged = []
+    try:
+        for number, figure in zip(example.FIGURES, curves):
+            fig = plotting.paper_figure(figure)
+            try:
+                path = out / f"fig{number}.{fmt}"
+                staged.append((_stage(path, lambda tmp, fig=fig: fig.savefig(tmp, format=fmt)), path))
+            finally:
+                plt.close(fig)
+    except BaseException:
+        for tmp, _ in staged:
+            _remove(tmp)
+        raise
+    return staged
+
+
+def write_figures(out, result, fmt: str = "png", progress=None) -> list:
+    """Write fig2 .. fig6 in `fmt` into `out`: the paper's Bode plots from a `vlm.LatticeResult`."""
+    _check_format(fmt)
+    _check_result(result)
+    out = check_out_dir(out)
+    paths = _commit(_stage_figures(out, _figure_curves(result, progress), fmt))
+    if progress:
+        for path in paths:
             progress(f"wrote {path}")
     return paths
 
@@ -148,8 +210,10 @@ def write_figures(out, result, fmt: str = "png", progress=None) -> list:
 def reproduce(out, fmt: str = "png", progress=None) -> list:
     """The command line's work: compute Tables 1 and 2 and Figs. 2-6, then write each file once.
 
-    Returns the paths written.  ValueError for a bad `out` or `fmt`, or a target that is a directory,
-    before anything is computed.
+    Every file is first written to a temporary file beside it; only when all of them are complete
+    are they renamed into place, so an interrupted or failed run leaves the directory as it was
+    (an earlier run's files whole, not a mix of two runs).  Returns the paths written.  ValueError
+    for a bad `out` or `fmt`, or a target that is a directory, before anything is computed.
     """
     _check_format(fmt)
     out = check_out_dir(out)
@@ -160,11 +224,20 @@ def reproduce(out, fmt: str = "png", progress=None) -> list:
     result = example.lattice()
     table2 = example.table2_rows() + example.table2_rows(result.data, source="our lattice")
     table1 = example.table1_rows(result.data)
-    paths = [_write_csv(out / "table1.csv", example.TABLE1_COLUMNS, table1)]
-    say(f"wrote {paths[-1]}")
-    paths.append(_write_csv(out / "table2.csv", example.TABLE2_COLUMNS, table2))
-    say(f"wrote {paths[-1]} (from the printed Table 1 and from our lattice)")
-    paths += write_figures(out, result, fmt, progress=progress)
+    curves = _figure_curves(result, progress)
+    staged = []
+    try:
+        for name, columns, rows in (("table1.csv", example.TABLE1_COLUMNS, table1),
+                                    ("table2.csv", example.TABLE2_COLUMNS, table2)):
+            staged.append((_stage(out / name, _csv_writer(columns, rows)), out / name))
+        staged += _stage_figures(out, curves, fmt)
+    except BaseException:
+        for tmp, _ in staged:
+            _remove(tmp)
+        raise
+    paths = _commit(staged)
+    for path in paths:
+        say(f"wrote {path}" + (" (from the printed Table 1 and from our lattice)" if path.name == "table2.csv" else ""))
     return paths
 
 
@@ -177,9 +250,30 @@ _MOVED = {"EXAMPLE_GRID": "GRID", "example_wing": "wing", "example_data": "data"
           "FIGURE_K": "FIGURE_K", "REFERENCE_K": "REFERENCE_K"}
 
 
+
+def _old_figures() -> dict:
+    """FIGURES in its old layout: {number: dict(element, memory, db, caption)}."""
+    return {n: dict(element=f.element, memory=f.memory, db=f.db, caption=f.caption) for n, f in example.FIGURES.items()}
+
+
+def _old_figure_curves(number, models, data, k, A_ref_k, k_ref, A_ref) -> dict:
+    """figure_curves with its old arguments (A_ref_k was never used) and its old dict result."""
+    c = example.figure_curves(number, models, data, k, k_ref, A_ref)
+    return {**_old_figures()[number], "curves": c.curves, "reference": c.reference, "excluded": c.excluded}
+
+
+_OLD_FORMS = {"FIGURES": ("example.FIGURES (FigureSpec values)", _old_figures),
+              "figure_curves": ("example.figure_curves (without A_ref_k; it returns a FigureCurves)",
+                                lambda: _old_figure_curves)}
+
+
 def __getattr__(name):
     if name in _MOVED:
         warnings.warn(f"aeroworkbook.reproduce.{name} moved to aeroworkbook.example.{_MOVED[name]}",
                       DeprecationWarning, stacklevel=2)
         return getattr(example, _MOVED[name])
+    if name in _OLD_FORMS:
+        where, old = _OLD_FORMS[name]
+        warnings.warn(f"aeroworkbook.reproduce.{name} moved to aeroworkbook.{where}", DeprecationWarning, stacklevel=2)
+        return old()
     raise AttributeError(f"module 'aeroworkbook.reproduce' has no attribute {name!r}")

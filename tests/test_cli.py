@@ -4,6 +4,7 @@ import csv
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -103,39 +104,71 @@ def _no_leftovers(out):
     return sorted(p.name for p in out.iterdir() if p.name.startswith("."))
 
 
-def test_cli_writes_table2_once_with_both_sources(tmp_path, monkeypatch):
+def test_cli_writes_each_file_once_after_computing_everything(tmp_path, monkeypatch):
+    """Every file is staged once (table2.csv with both sources), and nothing appears in the directory
+    until all of them are: the harmonic solution and the figures come before the first rename."""
     from aeroworkbook import reproduce
 
-    written = []
-    real = reproduce._write_csv
-    monkeypatch.setattr(reproduce, "_write_csv", lambda path, *a: written.append(path.name) or real(path, *a))
+    events = []
+    real_stage, real_replace = reproduce._stage, os.replace
+    monkeypatch.setattr(reproduce, "_stage", lambda path, write: events.append(path.name) or real_stage(path, write))
+    monkeypatch.setattr(reproduce.os, "replace",
+                        lambda src, dst: events.append(f"rename {Path(dst).name}") or real_replace(src, dst))
     assert main(["reproduce", "--out", str(tmp_path)]) == 0
-    assert written == ["table1.csv", "table2.csv"]
+    names = reproduce.output_names("png")
+    assert events == names + [f"rename {n}" for n in names]
     rows = list(csv.DictReader((tmp_path / "table2.csv").open()))
     assert {r["source"] for r in rows} == {"printed Table 1", "our lattice"}
     assert _no_leftovers(tmp_path) == []
 
 
+def test_cli_files_are_readable_as_the_umask_says(tmp_path):
+    """A temporary file is created private (0600); the written file gets the usual 0666 & ~umask."""
+    old = os.umask(0o022)
+    try:
+        assert main(["reproduce", "--out", str(tmp_path)]) == 0
+    finally:
+        os.umask(old)
+    modes = {p.name: p.stat().st_mode & 0o777 for p in tmp_path.iterdir()}
+    assert set(modes.values()) == {0o644}, modes
+
+
 def test_cli_ctrl_c_leaves_no_partial_file_and_exits_130(tmp_path, monkeypatch, capsys):
-    """Ctrl-C while table2.csv is being written: exit 130, one line, no table2.csv, no temporary file."""
+    """Ctrl-C while table2.csv is being written: exit 130, one line, no file, no temporary file."""
     from aeroworkbook import reproduce
 
-    real = reproduce._write_csv
+    real = reproduce._stage
 
-    def interrupted(path, columns, rows):
+    def interrupted(path, write):
         if path.name == "table2.csv":
-            def write(tmp):
+            def half(tmp):
                 tmp.write_text("source,model\nprinted Table 1,2a\n")     # half written, then Ctrl-C
                 raise KeyboardInterrupt
-            return reproduce.atomic_write(path, write)
-        return real(path, columns, rows)
+            return real(path, half)
+        return real(path, write)
 
-    monkeypatch.setattr(reproduce, "_write_csv", interrupted)
+    monkeypatch.setattr(reproduce, "_stage", interrupted)
     assert main(["reproduce", "--out", str(tmp_path)]) == 130
     err = capsys.readouterr().err.strip().splitlines()
     assert err[-1].startswith("error: interrupted")
-    assert not (tmp_path / "table2.csv").exists()
-    assert _no_leftovers(tmp_path) == []
+    assert list(tmp_path.iterdir()) == []          # table1.csv, complete, was not renamed into place either
+
+
+def test_an_interrupted_run_leaves_the_previous_run_whole(tmp_path, monkeypatch):
+    """Ctrl-C while the figures are saved leaves an earlier run's files as they were, not a mix of runs."""
+    from matplotlib.figure import Figure
+
+    assert main(["reproduce", "--out", str(tmp_path)]) == 0
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    (tmp_path / "table1.csv").write_text("an earlier run\n")
+    before["table1.csv"] = b"an earlier run\n"
+
+    def interrupt(self, *args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(Figure, "savefig", interrupt)
+    assert main(["reproduce", "--out", str(tmp_path)]) == 130
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
 
 
 def test_cli_directory_named_table1_csv_fails_before_writing_anything(tmp_path, capsys):
@@ -162,8 +195,7 @@ def test_cli_full_disk_says_one_line_and_leaves_no_partial_file(tmp_path, monkey
     err = capsys.readouterr().err.strip().splitlines()
     assert err[-1].startswith("error: cannot write ") and err[-1].endswith("No space left on device")
     assert "Traceback" not in "".join(err)
-    assert not any(p.name.startswith("fig") for p in tmp_path.iterdir())
-    assert _no_leftovers(tmp_path) == []
+    assert list(tmp_path.iterdir()) == []           # no figure, and the tables were not renamed into place
 
 
 def test_cli_refuses_an_empty_out(tmp_path, monkeypatch, capsys):

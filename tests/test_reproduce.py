@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+import aeroworkbook as aw
 from aeroworkbook import example as ex
 
 
@@ -94,6 +95,54 @@ def test_old_reproduce_names_forward_to_the_example_module_with_a_warning():
         assert reproduce.example_wing is ex.wing
     with pytest.raises(AttributeError):
         reproduce.no_such_name  # noqa: B018
+
+
+#: reproduce's public names before the example got its own module (its __all__ then)
+OLD_PUBLIC = ("table2_rows", "write_table2", "TABLE2_COLUMNS", "table2_text", "band_errors", "BANDS", "format_complex",
+              "EXAMPLE_GRID", "FIGURES", "FIGURE_K", "REFERENCE_K", "example_wing", "example_data", "example_models",
+              "figure_curves", "error_table", "error_table_text", "table1_rows", "table1_text", "TABLE1_COLUMNS",
+              "write_table1", "write_figures", "FORMATS")
+
+
+@pytest.mark.parametrize("name", OLD_PUBLIC)
+def test_every_old_reproduce_name_still_works(name):
+    from aeroworkbook import reproduce
+
+    if name in reproduce.__all__:
+        assert getattr(reproduce, name) is not None
+    else:
+        with pytest.warns(DeprecationWarning, match=f"reproduce.{name} moved to aeroworkbook.example"):
+            assert getattr(reproduce, name) is not None
+
+
+def test_old_figures_and_figure_curves_keep_their_old_form():
+    """FIGURES as dicts, and figure_curves(number, models, data, k, A_ref_k, k_ref, A_ref) -> dict."""
+    import warnings
+
+    from aeroworkbook import reproduce
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        figures, figure_curves = reproduce.FIGURES, reproduce.figure_curves
+    assert figures[3] == dict(element=(0, 0), memory=True, db=False, caption=ex.FIGURES[3].caption)
+    table1 = aw.paper.table1()
+    with pytest.warns(aw.IllConditionedWarning):
+        models = {"3rd order": aw.build_model(table1, 1)}
+    k_ref = np.array([0.1, 1.0])
+    A_ref = models["3rd order"].frequency_response(k_ref)
+    old = figure_curves(2, models, table1, ex.FIGURE_K, None, k_ref, A_ref)
+    new = ex.figure_curves(2, models, table1, ex.FIGURE_K, k_ref, A_ref)
+    assert old["element"] == (0, 0) and old["db"] and old["excluded"] == new.excluded
+    np.testing.assert_array_equal(old["curves"][0][1], new.curves[0][1])
+
+
+def test_write_figures_says_what_it_needs(tmp_path):
+    """It used to take an AeroData carrying the lattice in meta; now the LatticeResult."""
+    from aeroworkbook import reproduce
+
+    with pytest.raises(TypeError, match=r"result must be a vlm.LatticeResult .*got AeroData"):
+        reproduce.write_figures(tmp_path, aw.paper.table1())
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_reproduce_only_writes_the_command_line_outputs():
