@@ -77,8 +77,10 @@ case "$cmd" in
             "${extra[@]}" "$@" ;;
     app)
         setup
-        # voila.json (read from this directory) ends the kernel of a closed page within a minute.
-        exec "$VENV/bin/voila" app/explorer.ipynb "$@" ;;
+        # voila.json (read from this directory) ends the kernel of a closed page within a minute; the
+        # template in app/jupyter is Voila's lab template without the icon font it fetches from a CDN.
+        JUPYTER_PATH="$PWD/app/jupyter${JUPYTER_PATH:+:$JUPYTER_PATH}" \
+            exec "$VENV/bin/voila" --template=aeroworkbook app/explorer.ipynb "$@" ;;
     test)
         setup
         "$VENV/bin/ruff" check .

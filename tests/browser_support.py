@@ -109,6 +109,13 @@ def voila(target: Path, env: dict, cwd: Path) -> Server:
                    str(target)], env, cwd, port, token, "/")
 
 
+def app(env: dict) -> Server:
+    """The Voila app as `bash workbook.sh app` starts it (from the repository, with its voila.json)."""
+    port, token = free_port(), secrets.token_hex(16)
+    return Server(["bash", str(ROOT / "workbook.sh"), "app", "--no-browser", f"--port={port}",
+                   "--Voila.ip=127.0.0.1", f"--token={token}"], env, ROOT, port, token, "/")
+
+
 def jupyterlab(root_dir: Path, env: dict, cwd: Path) -> Server:
     port, token = free_port(), secrets.token_hex(16)
     return Server([sys.executable, "-m", "jupyter", "lab", "--no-browser", "--ServerApp.ip=127.0.0.1",

@@ -10,14 +10,14 @@ import re
 import shutil
 import time
 
+import browser_support
 import pytest
-from browser_support import CANVAS_SIGNATURE, CHROMIUM, ROOT, environment, jupyterlab, launch, voila
+from browser_support import CANVAS_SIGNATURE, CHROMIUM, ROOT, environment, jupyterlab, launch
 
 EXPLORER = ".aw-explorer"
 FIGURES = CANVAS_SIGNATURE.replace("SCOPE", EXPLORER)
 
 NOTEBOOK = "08-explorer.ipynb"
-APP = "app/explorer.ipynb"
 
 if CHROMIUM is None:
     pytest.skip("Chromium is not installed (Debian: apt-get install chromium); .ci/run installs it",
@@ -28,11 +28,9 @@ sync_api = pytest.importorskip("playwright.sync_api",
 
 @pytest.fixture(scope="module")
 def served(tmp_path_factory):
-    """A copy of the notebooks, the app and its Voila settings, and the servers' environment."""
+    """A copy of the notebooks (JupyterLab writes to what it opens) and the servers' environment."""
     root = tmp_path_factory.mktemp("served")
     shutil.copytree(ROOT / "notebooks", root / "notebooks")
-    shutil.copytree(ROOT / "app", root / "app")
-    shutil.copy(ROOT / "voila.json", root / "voila.json")
     return root, environment(root)
 
 
@@ -47,7 +45,7 @@ def browser():
 @pytest.fixture(scope="module")
 def app(served):
     root, env = served
-    server = voila(root / APP, env, root)
+    server = browser_support.app(env)
     yield server
     server.stop()
 
@@ -218,9 +216,13 @@ def test_jupyterlab_at_800px_with_the_file_browser(lab, browser):
 
 def test_voila_app_page(app, browser):
     page = browser.new_page(viewport={"width": 1366, "height": 768})
+    outside = []
+    page.on("request", lambda r: None if r.url.startswith(("http://127.0.0.1", "data:", "blob:"))
+            else outside.append(r.url))
     try:
         page.goto(app.url("/"))
         wait_for_explorer(page)
+        assert not outside, f"the app page loads from the network: {outside}"
         text = page.locator("body").inner_text()
         for words in ("Run all", "Run All", "Exercise", "Not yet", "my_", "Answers"):
             assert words not in text, f"the app page shows {words!r}"
@@ -249,7 +251,7 @@ def test_voila_app_at_800px(app, browser):
 def test_closed_app_pages_leave_at_most_one_kernel(served, browser):
     """Load and close the app page 5 times: the closed pages' kernels end (culled within a minute)."""
     root, env = served
-    server = voila(root / APP, env, root)
+    server = browser_support.app(env)
     try:
         for _ in range(5):
             page = browser.new_page(viewport={"width": 1366, "height": 768})
