@@ -459,7 +459,12 @@ class _Blitter:
         if full or self.background is None:
             canvas.draw_idle()
             return
-        canvas.restore_region(self.background)
+        try:
+            canvas.restore_region(self.background)
+        except (ValueError, RuntimeError):     # the canvas was resized since the background was saved
+            self.background = None
+            canvas.draw_idle()
+            return
         self.draw_dynamic(self.fig)
         canvas.blit_whole(self.fig.bbox)
 

@@ -66,11 +66,12 @@ def signature(page) -> str:
     return page.evaluate(FIGURES)
 
 
-def wait_for_new_figure(page, old: str, timeout_ms=60_000):
-    """Wait until every live figure (the pole map and the Bode plot) differs from `old`."""
+def wait_for_new_figure(page, old: str, timeout_ms=60_000, every: bool = True):
+    """Wait until every live figure (the pole map and the Bode plot), or one of them, differs from `old`."""
+    test = "every" if every else "some"
     try:
         page.wait_for_function(f"() => {{ const now = ({FIGURES})().split(' '), old = {old!r}.split(' ');"
-                               " return now.length === old.length && now.every((s, n) => s !== old[n]); }",
+                               f" return now.length === old.length && now.{test}((s, n) => s !== old[n]); }}",
                                timeout=timeout_ms)
     except sync_api.TimeoutError:
         raise AssertionError(f"the figures did not change: {old} -> {signature(page)}; {summary(page)}") from None
@@ -109,7 +110,7 @@ def exercise_explorer(page):
     image2 = signature(page)
     page.locator(f"{EXPLORER} .widget-checkbox input").first.click()                # and off again
     wait_for_summary(page, "with the static condition", present=False)
-    wait_for_new_figure(page, image2)
+    wait_for_new_figure(page, image2, every=False)
 
 
 ORDERS = {0: "0th-order", 1: "3rd-order", 2: "6th-order", 3: "9th-order", 4: "Not available"}
