@@ -7,7 +7,7 @@ from functools import lru_cache
 import numpy as np
 
 from .checking import Exercise, Number
-from .realization import _build
+from .realization import build_quietly
 
 NOTEBOOK = "11-competing-approximations-and-time-domain"
 
@@ -33,7 +33,7 @@ def _roger_steady():
     target = data.steady()
     scale = np.abs(target).max()
     at_zero = fit.frequency_response(np.array([0.0]))[0]
-    plain = _build(data, 2)
+    plain = build_quietly(data, 2)
     return (np.abs(at_zero - target).max() / scale, np.abs(plain.steady() - target).max() / scale,
             np.abs(at_zero - target).max())
 
@@ -44,7 +44,7 @@ roger_steady_error = Exercise(
     "of our lattice at k = 0: the largest entry of |A_Roger(0) - data.steady()| over the largest |data.steady()|, "
     "to 2 significant figures (a fraction).",
     Number(2), lambda: float(_roger_steady()[0]),
-    lambda ref: (f"{ref:.2g}, that is {ref:.2%}: a least-squares fit is close at k = 0 only as far as its lowest "
+    lambda ref: (f"{ref:#.2g}, that is {ref:.2%}: a least-squares fit is close at k = 0 only as far as its lowest "
                  f"frequency allows; the Markov model with the static condition is exact there by construction, "
                  f"without it off by {_roger_steady()[1]:.2%}"),
     "evaluate the fit at k = 0 with candidates['Roger, lags 0.2, 0.6'].frequency_response(np.array([0.0]))[0], "
@@ -80,7 +80,7 @@ def _fast_pulse():
     Q[:, 2], Qd[:, 2], Qdd[:, 2] = _pulse(ts), _pulse(ts, 1), _pulse(ts, 2)
     errors = {}
     for p in (0, 1, 2):
-        f = simulate(_build(data, p), ts, Q, Qd, Qdd)[1::2]
+        f = simulate(build_quietly(data, p), ts, Q, Qd, Qdd)[1::2]
         errors[p] = np.abs(f - f_lattice).max(axis=0) / np.abs(f_lattice).max(axis=0)
     return errors
 
@@ -90,7 +90,7 @@ fast_pulse_error = Exercise(
     f"For the flap pulse twice as fast (T = {T_FAST:g}, same shape), the third-order model's largest error in the "
     "torsion force against the lattice, relative to that force's peak, to 2 significant figures (a fraction).",
     Number(2), lambda: float(_fast_pulse()[1][1]),
-    lambda ref: (f"{ref:.2g}, that is {ref:.1%} (nonmemory part alone: {_fast_pulse()[0][1]:.1%}): a faster motion "
+    lambda ref: (f"{ref:#.2g}, that is {ref:.1%} (nonmemory part alone: {_fast_pulse()[0][1]:.1%}): a faster motion "
                  "is carried more by the nonmemory terms, which the model keeps exactly, so the memory's error "
                  "weighs less"),
     "rerun section 2's cells with pulse(t, d, duration=4.0) in place of 8 (both for the lattice and for aw.simulate), "

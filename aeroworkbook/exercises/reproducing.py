@@ -7,7 +7,7 @@ from functools import lru_cache
 import numpy as np
 
 from .checking import Exercise, Number
-from .realization import _build
+from .realization import build_quietly
 
 NOTEBOOK = "07-reproducing-the-example"
 
@@ -70,7 +70,7 @@ def _low_k():
     A_ref = harmonic(example.wing(), paper_modes(), K_LOW)[:, 0, 1]
     errors = {}
     for p, static in ((2, True), (2, False), (1, False)):
-        A = _build(data, p, static).frequency_response(K_LOW)[:, 0, 1]
+        A = build_quietly(data, p, static).frequency_response(K_LOW)[:, 0, 1]
         errors[(p, static)] = (np.abs(A - A_ref).max() / np.abs(A_ref).max(), np.abs((A - A_ref) / A_ref).max())
     return errors
 
@@ -81,7 +81,7 @@ low_k_error = Exercise(
     "vortex method on k = np.logspace(-2, -1, 21), relative to the largest |A_12| there, to 2 significant figures "
     "(as a fraction, 0.01 for 1 %).",
     Number(2), lambda: float(_low_k()[(2, True)][0]),
-    lambda ref: (f"{ref:.2g}, that is {ref:.1%}: the error table's 'k <= 0.1' column for this model and element, "
+    lambda ref: (f"{ref:#.2g}, that is {ref:.2%}: the error table's 'k <= 0.1' column for this model and element, "
                  "on a finer grid of k"),
     "A = aw.build_model(data, 2, static=True).frequency_response(k)[:, 0, 1] and A_ref = vlm.harmonic(...)[:, 0, 1]; "
     "then np.abs(A - A_ref).max() / np.abs(A_ref).max()",
