@@ -454,16 +454,27 @@ class _Blitter:
         self.background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
         self.draw_dynamic(self.fig)
 
+    def _draw(self) -> None:
+        # Once a front end is there, a full redraw now, not draw_idle(): ipympl's draw_idle asks the
+        # front end to ask back for a draw, and the front end ignores that request while it waits for
+        # an earlier frame.  Before it is there (it says `initialized`), a frame sent would break its
+        # start-up (the canvas stays 0 x 0), so the draw waits for it.
+        canvas = self.fig.canvas
+        if getattr(canvas, "syncing_data_url", True):
+            canvas.draw_idle()
+        else:
+            canvas.draw()
+
     def refresh(self, full: bool) -> None:
         canvas = self.fig.canvas
         if full or self.background is None:
-            canvas.draw_idle()
+            self._draw()
             return
         try:
             canvas.restore_region(self.background)
         except (ValueError, RuntimeError):     # the canvas was resized since the background was saved
             self.background = None
-            canvas.draw_idle()
+            self._draw()
             return
         self.draw_dynamic(self.fig)
         canvas.blit_whole(self.fig.bbox)
@@ -496,7 +507,8 @@ def slider(description: str, min: int, max: int, value: int, continuous_update: 
 #: The text shown where the explorer will be, by a viewer that cannot run it (before Run All).
 PLACEHOLDER = "The explorer: its controls and live plots appear here when the notebook's cells are run."
 
-#: Figure size of each live panel, in pixels (dpi 100); two side by side fit 1366 px, stacked fit 800.
+#: Figure size of each live panel, in pixels (dpi 100): two side by side fit 1366 px; in a narrower
+#: output area they stack, and shrink to its width where it is narrower than a panel (`_fit_css`).
 PANEL_PX = (420, 390)
 
 
@@ -505,13 +517,28 @@ def _live_canvas_class():
     from ipympl.backend_nbagg import Canvas
 
     class LiveCanvas(Canvas):
-        """ipympl's canvas widget, able to send a blitted frame whole."""
+        """ipympl's canvas widget, sending every frame whole.
+
+        The front end loads each frame as an image; when the next one arrives before the last has
+        loaded (a fast drag, a busy browser), the last is never drawn.  A frame sent as a difference
+        to the one before would then be painted over a stale picture, and the figure would stay wrong
+        until the next whole frame: every frame here is whole, so the latest one is always right.
+        """
+
+        def draw(self):
+            self._force_full = True
+            super().draw()
 
         def blit_whole(self, bbox=None):
-            # A whole frame, not a difference to the last one: the front end drops a frame when the
-            # next one arrives before it has loaded (a fast drag), and a later difference would be wrong.
             self._force_full = True
             self.blit(bbox)
+
+        def _handle_message(self, object, content, buffers):
+            super()._handle_message(object, content, buffers)
+            if content.get("type") == "initialized":
+                # The front end turns resizing on once its kernel is live: a drag on the corner would
+                # resize the panel, not move anything the explorer shows.  Off again.
+                self.send_state("resizable")
 
     return LiveCanvas
 
@@ -530,6 +557,39 @@ def _live_figure(width_px: int, height_px: int):
     canvas.toolbar_visible = False
     canvas.layout.flex = "0 0 auto"
     return fig
+
+
+def _fit_css() -> str:
+    """CSS that lets each live canvas scale down to the width it is given, keeping its aspect ratio.
+
+    ipympl sets every canvas's size in pixels; in a narrow output area (JupyterLab at 800 px with the
+    file browser open leaves about 370 px) the panels would be cut off on the right.  The figures keep
+    their pixel size where there is room and shrink, text and all, where there is not.
+    """
+    rules = [".aw-live .jupyter-matplotlib, .aw-live .jupyter-matplotlib-figure,"
+             " .aw-live .jupyter-matplotlib-canvas-container { max-width: 100%; min-width: 0; }",
+             ".aw-live .jupyter-matplotlib-canvas-container { overflow: hidden; }",
+             ".aw-live .jupyter-matplotlib-canvas-div { max-width: calc(100% - 4px); height: auto !important; }",
+             ".aw-live .jupyter-matplotlib-canvas-div canvas { width: 100% !important; height: 100% !important; }"]
+    for name, (width, height) in _PANEL_SHAPES.items():
+        rules.append(f".aw-live .{name} .jupyter-matplotlib-canvas-div {{ aspect-ratio: {width} / {height}; }}")
+    return "<style>" + "\n".join(rules) + "</style>"
+
+
+#: The two panel shapes of the live explorers (CSS class: width, height in pixels).
+_PANEL_SHAPES = {"aw-panel-narrow": PANEL_PX, "aw-panel-wide": (PANEL_PX[0] + 60, PANEL_PX[1])}
+
+
+def _live_panels():
+    """The two live figures of an explorer (narrow, wide) and an invisible widget holding their CSS."""
+    import ipywidgets as w
+
+    figures = []
+    for name, size in _PANEL_SHAPES.items():
+        fig = _live_figure(*size)
+        fig.canvas.add_class(name)
+        figures.append(fig)
+    return figures, w.HTML(_fit_css(), layout=w.Layout(display="none"))
 
 
 def _element_options(data: AeroData) -> list:
@@ -562,13 +622,13 @@ def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, ele
     table = w.HTML()
     table.add_class("aw-pole-table")
     plotting.use_style()
-    fig_poles, fig_bode = _live_figure(*PANEL_PX), _live_figure(PANEL_PX[0] + 60, PANEL_PX[1])
+    (fig_poles, fig_bode), css = _live_panels()
     ax_amp = fig_bode.add_subplot(2, 1, 1)
     panels = ExplorerFigure(fig_poles.add_subplot(1, 1, 1), (ax_amp, fig_bode.add_subplot(2, 1, 2, sharex=ax_amp)),
                             animated=True)
     blitters = [_Blitter(fig_poles, panels.draw_dynamic), _Blitter(fig_bode, panels.draw_dynamic)]
     fig_poles.subplots_adjust(left=0.17, right=0.96, top=0.92, bottom=0.13)
-    fig_bode.subplots_adjust(left=0.17, right=0.97, top=0.92, bottom=0.13, hspace=0.12)
+    fig_bode.subplots_adjust(left=0.2, right=0.97, top=0.92, bottom=0.13, hspace=0.12)
 
     busy = []
 
@@ -601,9 +661,10 @@ def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, ele
     update()
     row = w.Layout(display="flex", flex_flow="row wrap", align_items="center", grid_gap="4px 16px")
     controls = w.HBox([c_p, c_static, c_source, c_element], layout=row)
-    figures = w.HBox([fig_poles.canvas, fig_bode.canvas], layout=w.Layout(flex_flow="row wrap"))
+    figures = w.HBox([fig_poles.canvas, fig_bode.canvas, css], layout=w.Layout(flex_flow="row wrap"))
     box = _placeholder_box([controls, summary, figures, table], PLACEHOLDER)
     box.add_class("aw-explorer")
+    box.add_class("aw-live")
     box.controls = {"p": c_p, "static": c_static, "source": c_source, "element": c_element}
     box.figures, box.table, box.summary, box.panels = (fig_poles, fig_bode), table, summary, panels
     return box
@@ -672,17 +733,18 @@ class FlutterState:
         out = []
         if self.flutter_pk is not None:
             out.append(f"p-k with the {self.reference}: flutter at U = {self.flutter_pk.speed:.3f} "
-                       f"(omega / omega_ref = {self.flutter_pk.frequency:.3f}).")
+                       f"(ω / ω_ref = {self.flutter_pk.frequency:.3f}).")
         else:
             out.append(f"p-k with the {self.reference}: no flutter below U = {self.speeds[-1]:.1f}.")
         if self.flutter_ss is not None:
             diff = (f", {abs(self.flutter_ss.speed / self.flutter_pk.speed - 1):.1%} "
                     f"{'low' if self.flutter_ss.speed < self.flutter_pk.speed else 'high'}"
                     if self.flutter_pk is not None else "")
-            out.append(f"The state equation with the {self.model_name} model: U = {self.flutter_ss.speed:.3f}{diff}.")
+            out.append(f"The state equation with the aerodynamic model ({self.model_name}): flutter at "
+                       f"U = {self.flutter_ss.speed:.3f}{diff}.")
         elif self.aero_stable:
-            out.append(f"The state equation with the {self.model_name} model: no flutter below "
-                       f"U = {self.speeds[-1]:.1f}.")
+            out.append(f"The state equation with the aerodynamic model ({self.model_name}): no flutter "
+                       f"below U = {self.speeds[-1]:.1f}.")
         top = self.current[np.argmax(self.current.real)]
         if top.real < 0:
             verdict = "stable"
@@ -940,7 +1002,7 @@ def flutter_explorer(system: str = "typical section", U: float = 2.0, p: int = 2
     summary = w.HTML()
     summary.add_class("aw-summary")
     plotting.use_style()
-    fig_locus, fig_vg = _live_figure(*PANEL_PX), _live_figure(PANEL_PX[0] + 60, PANEL_PX[1])
+    (fig_locus, fig_vg), css = _live_panels()
     ax_g = fig_vg.add_subplot(2, 1, 1)
     panels = FlutterFigure(fig_locus.add_subplot(1, 1, 1), ax_g, fig_vg.add_subplot(2, 1, 2, sharex=ax_g),
                            animated=True)
@@ -977,9 +1039,10 @@ def flutter_explorer(system: str = "typical section", U: float = 2.0, p: int = 2
     update()
     row = w.Layout(display="flex", flex_flow="row wrap", align_items="center", grid_gap="4px 16px")
     controls = w.HBox([c_system, c_U, c_p, c_static, c_mu, c_sigma, c_a], layout=row)
-    figures = w.HBox([fig_locus.canvas, fig_vg.canvas], layout=w.Layout(flex_flow="row wrap"))
+    figures = w.HBox([fig_locus.canvas, fig_vg.canvas, css], layout=w.Layout(flex_flow="row wrap"))
     box = _placeholder_box([controls, summary, figures], FLUTTER_PLACEHOLDER)
     box.add_class("aw-flutter")
+    box.add_class("aw-live")
     box.controls = {"system": c_system, "U": c_U, "mu": c_mu, "sigma": c_sigma, "a": c_a, "p": c_p,
                     "static": c_static}
     box.figures, box.summary, box.panels = (fig_locus, fig_vg), summary, panels

@@ -66,15 +66,22 @@ def signature(page) -> str:
     return page.evaluate(FIGURES)
 
 
-def wait_for_new_figure(page, old: str, timeout_ms=60_000, every: bool = True):
-    """Wait until every live figure (the pole map and the Bode plot), or one of them, differs from `old`."""
-    test = "every" if every else "some"
+def wait_for_new_figure(page, old: str, timeout_ms=60_000):
+    """Wait until every live figure (the pole map and the Bode plot) differs from `old`."""
     try:
         page.wait_for_function(f"() => {{ const now = ({FIGURES})().split(' '), old = {old!r}.split(' ');"
-                               f" return now.length === old.length && now.{test}((s, n) => s !== old[n]); }}",
+                               f" return now.length === old.length && now.every((s, n) => s !== old[n]); }}",
                                timeout=timeout_ms)
     except sync_api.TimeoutError:
         raise AssertionError(f"the figures did not change: {old} -> {signature(page)}; {summary(page)}") from None
+
+
+def wait_for_figure(page, expected: str, timeout_ms=60_000):
+    """Wait until the live figures show exactly `expected` again (the same state, the same pixels)."""
+    try:
+        page.wait_for_function(f"() => ({FIGURES})() === {expected!r}", timeout=timeout_ms)
+    except sync_api.TimeoutError:
+        raise AssertionError(f"the figures did not return to {expected}: {signature(page)}; {summary(page)}") from None
 
 
 def wait_for_summary(page, words: str, present: bool = True, timeout_ms=60_000):
@@ -108,9 +115,10 @@ def exercise_explorer(page):
     assert "stable" in summary(page)
     assert page.locator(f"{EXPLORER} .jupyter-matplotlib").count() == 2, "figures pile up, not updated in place"
     image2 = signature(page)
+    assert image2 != image1
     page.locator(f"{EXPLORER} .widget-checkbox input").first.click()                # and off again
     wait_for_summary(page, "with the static condition", present=False)
-    wait_for_new_figure(page, image2, every=False)
+    wait_for_figure(page, image1)                                       # both figures back to p = 2
 
 
 ORDERS = {0: "0th-order", 1: "3rd-order", 2: "6th-order", 3: "9th-order", 4: "Not available"}
@@ -161,11 +169,22 @@ def controls_inside(page, width: int):
             assert not clipped, f"{selector} #{n} is cut off by its container"
 
 
-def figures_fit(page):
-    """The figure is at least 600 px wide, or its two panels are stacked."""
-    a, b = (page.locator(f"{EXPLORER} .jupyter-matplotlib-canvas-div").nth(n).bounding_box() for n in (0, 1))
+def figures_fit(page, width: int, scope: str = EXPLORER):
+    """The figure is at least 600 px wide, or its two panels are stacked; both canvases lie inside the
+    viewport's width and inside the output area they are shown in, shrunk (if at all) without distortion."""
+    canvases = page.locator(f"{scope} .jupyter-matplotlib-canvas-div canvas:first-child")
+    assert canvases.count() == 2
+    a, b = (canvases.nth(n).bounding_box() for n in (0, 1))
     stacked = b["y"] >= a["y"] + a["height"] - 1
     assert stacked or b["x"] + b["width"] - a["x"] >= 600, (a, b)
+    for n, box in enumerate((a, b)):
+        assert box["x"] >= 0 and box["x"] + box["width"] <= width + 0.5, f"canvas #{n} leaves the viewport: {box}"
+        area = canvases.nth(n).evaluate(
+            "el => { const r = (el.closest('.jp-OutputArea-output') || document.body).getBoundingClientRect();"
+            " return [r.left, r.right]; }")
+        assert area[0] - 0.5 <= box["x"] and box["x"] + box["width"] <= area[1] + 0.5, (n, box, area)
+        pixels = canvases.nth(n).evaluate("el => [el.width, el.height]")
+        assert abs(box["width"] / box["height"] - pixels[0] / pixels[1]) < 0.02, (n, box, pixels)
     return stacked
 
 
@@ -210,7 +229,7 @@ def test_jupyterlab_at_800px_with_the_file_browser(lab, browser):
         assert page.locator("#filebrowser").is_visible()
         page.locator(f"{EXPLORER} .widget-slider").first.scroll_into_view_if_needed()
         controls_inside(page, 800)
-        figures_fit(page)
+        figures_fit(page, 800)
     finally:
         page.close()
 
@@ -244,7 +263,11 @@ def test_voila_app_at_800px(app, browser):
         page.goto(app.url("/"))
         wait_for_explorer(page)
         controls_inside(page, 800)
-        figures_fit(page)
+        figures_fit(page, 800)
+        page.get_by_role("tab", name="Flutter").click()
+        page.wait_for_function("() => new Set((" + CANVAS_SIGNATURE.replace("SCOPE", ".aw-flutter")
+                               + ")().split(' ')).size === 2", timeout=120_000)
+        figures_fit(page, 800, ".aw-flutter")
     finally:
         page.close()
 
