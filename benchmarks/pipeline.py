@@ -5,7 +5,7 @@
 Targets (the 2-core machine): the paper modes' full pipeline (influence matrices, three time
 responses, Markov estimate, steady, a 60-frequency harmonic sweep) <= 1 s at the default grid and
 <= 15 s at a fine grid (>= 3000 elements on the full span), memory <= 2 GB; one explorer update
-<= 100 ms.  The cache is switched off so every figure is a cold computation.
+<= 100 ms.  The continuous-time harmonic sweep (the default) within 2x of the discrete-time one.  The cache is switched off so every figure is a cold computation.
 """
 
 from __future__ import annotations
@@ -31,14 +31,18 @@ def pipeline(nc, ns):
     t1 = time.perf_counter()
     vlm.harmonic(wing, modes, k, cache=False)
     t2 = time.perf_counter()
-    return wing, data, t1 - t0, t2 - t1
+    vlm.harmonic(wing, modes, k, cache=False, method="discrete")
+    t3 = time.perf_counter()
+    return wing, data, t1 - t0, t2 - t1, t3 - t2
 
 
 def main():
-    print(f"{'grid (semispan)':18s}{'full-span elements':>20s}{'aero_data':>12s}{'harmonic x60':>14s}{'total':>10s}")
+    print(f"{'grid (semispan)':18s}{'full-span elements':>20s}{'aero_data':>12s}{'harmonic x60':>14s}"
+          f"{'(discrete)':>12s}{'ratio':>7s}{'total':>10s}")
     for nc, ns in [(20, 30), (20, 80), (30, 60)]:
-        wing, _, ta, th = pipeline(nc, ns)
-        print(f"{f'{nc} x {ns}':18s}{2 * wing.n:>20d}{ta:>11.2f}s{th:>13.2f}s{ta + th:>9.2f}s")
+        wing, _, ta, th, td = pipeline(nc, ns)
+        print(f"{f'{nc} x {ns}':18s}{2 * wing.n:>20d}{ta:>11.2f}s{th:>13.2f}s{td:>11.2f}s{th / td:>7.2f}"
+              f"{ta + th:>9.2f}s")
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     print(f"peak resident memory: {peak:.0f} MB")
 

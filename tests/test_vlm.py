@@ -94,6 +94,36 @@ def test_2d_large_k_approaches_asymptotic_series():
     assert rel[1] < rel[0] / 5 and rel[1] < 1e-3
 
 
+def test_2d_continuous_harmonic_is_theodorsen():
+    """The continuous-time harmonic solution on 40 elements against Theodorsen's C(k), within 0.5 %
+    from k = 0.1 to 5 (we see at most 0.06 %: the lattice's own error and the 400-semichord wake).
+    The discrete-time solution is 1.7 % off at k = 5 on the same lattice (k dt = 0.25)."""
+    k = np.array([0.1, 0.5, 1.0, 2.0, 5.0])
+    foil = vlm.Airfoil(nc=40)
+    C_of = {}
+    for method in vlm.harmonic_methods():
+        A = vlm.harmonic(foil, HP, k, method=method)
+        C_of[method] = (A[:, 0, 0] - 2 * np.pi * k**2) / (-4j * np.pi * k)
+    rel = np.abs(C_of["continuous"] / th.C(k) - 1)
+    assert rel.max() < 0.005, rel
+    assert abs(C_of["discrete"][-1] / th.C(5.0) - 1) > 0.01        # what the default replaces
+
+
+def test_continuous_and_discrete_agree_at_small_k_dt():
+    wing = vlm.RectangularWing(2.0, 6.0, 10, 12)
+    modes = aw.modes.paper_modes()
+    k = np.array([0.0, 0.01, 0.1, 0.5])
+    a = vlm.harmonic(wing, modes, k)
+    b = vlm.harmonic(wing, modes, k, method="discrete")
+    rel = np.abs(a - b).max(axis=(1, 2)) / np.abs(b).max(axis=(1, 2))
+    assert rel[0] < 1e-12 and rel.max() < 5e-3, rel
+
+
+def test_bad_harmonic_method():
+    with pytest.raises(ValueError, match="method must be one of"):
+        vlm.harmonic(vlm.Airfoil(nc=10), HP, [1.0], method="exact")
+
+
 # ---------------------------------------------------------------- 3-D
 def test_ar6_flat_plate_lift_slope_converges():
     slopes = []
@@ -125,6 +155,26 @@ def test_paper_example_invariants(ar6):
     np.testing.assert_allclose(q0, data.steady(), rtol=1e-10, atol=1e-10)
     q_small = vlm.harmonic(wing, modes, [1e-4])[0]
     assert np.abs(q_small - data.steady()).max() < 1e-2 * np.abs(data.steady()).max()
+
+
+def test_high_k_memory_follows_asymptotic_series():
+    """Eq. (25) on the default grid: the memory part M(k) = A(k) - (-k^2 A2 + jk A1 + A0) of the
+    continuous-time solution is Phi(0)/(jk) + Phi'(0)/(jk)^2 within 10 % at k = 10, for every element
+    of the paper modes, with the lattice's own A2, A1, A0, Phi(0), Phi'(0) (we see at most 1.2 %).
+    The discrete-time solution (k dt = 1 there) misses by a factor of tens to thousands."""
+    wing = aw.reproduce.example_wing()
+    modes = aw.modes.paper_modes()
+    data = vlm.aero_data(wing, modes, n_markov=2)
+    k = np.array([10.0])
+    s = 1j * k[:, None, None]
+    series = data.markov[0] / s + data.markov[1] / s**2
+    for method, bound in (("continuous", 0.1), ("discrete", None)):
+        M = vlm.harmonic(wing, modes, k, method=method) - data.nonmemory_response(k)
+        rel = (np.abs(M - series) / np.abs(series))[0]
+        if bound is None:
+            assert rel.min() > 1.0, rel
+        else:
+            assert rel.max() < bound, rel
 
 
 def test_paper_example_against_table1(ar6):

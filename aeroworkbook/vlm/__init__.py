@@ -4,16 +4,26 @@
     t, phi = time_response(wing, modes, steps=40)      # Phi°_ij at t = (l - 1/2) dt, Eqs. (7), (10)
     data = aero_data(wing, modes, n_markov=4)          # AeroData: A2, A1, A0, Markov, -int Phi
     Q_st = steady(wing, modes)                         # A0 + int Phi dt, Eqs. (A6)-(A7)
-    A = harmonic(wing, modes, k)                       # (len(k), m, m), the "vortex method"
+    A = harmonic(wing, modes, k)                       # (len(k), m, m), the "vortex method" (continuous time)
+    A_d = harmonic(wing, modes, k, method="discrete")  # the discrete-time scheme's own harmonic solution
 """
 
-from .harmonic import harmonic
+from .harmonic import METHODS as _METHODS
+from .harmonic import harmonic, memory_kernel
 from .lattice import Airfoil, RectangularWing
 from .march import indicial_response, motion_response, ring_history, time_response
 from .markov import aero_data, derivatives_at_zero, richardson
 from .solver import Operators
 from .steady import steady, steady_pressure
 
+
+
+def harmonic_methods() -> tuple:
+    """The names `harmonic` accepts for `method`; the first is the default."""
+    return _METHODS
+
+
 __all__ = ["Airfoil", "RectangularWing", "Operators", "aero_data", "derivatives_at_zero", "harmonic",
+           "harmonic_methods", "memory_kernel",
            "indicial_response", "motion_response", "richardson", "ring_history", "steady", "steady_pressure",
            "time_response"]
