@@ -9,7 +9,7 @@
 """
 
 from .harmonic import METHODS as _METHODS
-from .harmonic import harmonic, memory_kernel
+from .harmonic import harmonic
 from .lattice import Airfoil, RectangularWing
 from .march import indicial_response, motion_response, ring_history, time_response
 from .markov import aero_data, derivatives_at_zero, richardson
@@ -24,6 +24,6 @@ def harmonic_methods() -> tuple:
 
 
 __all__ = ["Airfoil", "RectangularWing", "Operators", "aero_data", "derivatives_at_zero", "harmonic",
-           "harmonic_methods", "memory_kernel",
+           "harmonic_methods",
            "indicial_response", "motion_response", "richardson", "ring_history", "steady", "steady_pressure",
            "time_response"]

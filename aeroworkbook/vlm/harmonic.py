@@ -33,7 +33,7 @@ from scipy.special import spherical_jn
 from .lattice import Airfoil
 from .solver import Operators
 
-__all__ = ["harmonic", "DEFAULT_WAKE_LENGTH", "METHODS", "memory_kernel"]
+__all__ = ["harmonic", "DEFAULT_WAKE_LENGTH", "METHODS", "impulse_responses", "memory_kernel"]
 
 #: Wake length in semichords for the harmonic solution; beyond it the wake is one semi-infinite
 #: strip carrying the phase of its first row (exact at k = 0).  Doubling it changes A(k) by about
