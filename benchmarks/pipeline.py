@@ -5,7 +5,8 @@
 Targets (the 2-core machine): the paper modes' full pipeline (influence matrices, three time
 responses, Markov estimate, steady, a 60-frequency harmonic sweep) <= 1 s at the default grid and
 <= 15 s at a fine grid (>= 3000 elements on the full span), memory <= 2 GB; one explorer update
-<= 100 ms.  The continuous-time harmonic sweep (the default) within 2x of the discrete-time one.  The cache is switched off so every figure is a cold computation.
+<= 100 ms; the continuous-time harmonic sweep (the default) within 2x of the discrete-time one.
+The cache is switched off so every figure is a cold computation.
 """
 
 from __future__ import annotations

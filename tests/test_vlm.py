@@ -160,7 +160,7 @@ def test_paper_example_invariants(ar6):
 def test_high_k_memory_follows_asymptotic_series():
     """Eq. (25) on the default grid: the memory part M(k) = A(k) - (-k^2 A2 + jk A1 + A0) of the
     continuous-time solution is Phi(0)/(jk) + Phi'(0)/(jk)^2 within 10 % at k = 10, for every element
-    of the paper modes, with the lattice's own A2, A1, A0, Phi(0), Phi'(0) (we see at most 1.2 %).
+    of the paper modes, with the lattice's own A2, A1, A0, Phi(0), Phi'(0) (we see at most 0.5 %).
     The discrete-time solution (k dt = 1 there) misses by a factor of tens to thousands."""
     wing = aw.reproduce.example_wing()
     modes = aw.modes.paper_modes()
@@ -175,6 +175,24 @@ def test_high_k_memory_follows_asymptotic_series():
             assert rel.min() > 1.0, rel
         else:
             assert rel.max() < bound, rel
+
+
+def test_grid_extrapolation_predicts_a_held_out_grid():
+    """A* + a/nc + b/ns from three grids predicts the steady forces on two grids it did not see,
+    every nonzero entry within the fit's own error estimate (we see 3 to 10 times less)."""
+    modes = aw.modes.paper_modes()
+    fit_grids = [(10, 10), (20, 10), (10, 20)]
+    fit = vlm.grid_extrapolation(fit_grids, [vlm.steady(aw.reproduce.example_wing(g), modes) for g in fit_grids])
+    nonzero = np.abs(fit.limit) > 1e-9
+    assert np.all(fit.error[nonzero] < 0.2 * np.abs(fit.limit[nonzero]))         # an estimate, not a shrug
+    for nc, ns in [(15, 15), (40, 30)]:
+        true = vlm.steady(aw.reproduce.example_wing((nc, ns)), modes)
+        miss = np.abs(fit.predict(nc, ns) - true)
+        assert np.all(miss[nonzero] <= fit.error[nonzero]), (nc, ns, miss, fit.error)
+    with pytest.raises(ValueError, match="one line"):
+        vlm.grid_extrapolation([(10, 10), (20, 20), (40, 40)], [np.zeros(2)] * 3)
+    with pytest.raises(ValueError, match="three"):
+        vlm.grid_extrapolation([(10, 10), (20, 10)], [np.zeros(2)] * 2)
 
 
 def test_paper_example_against_table1(ar6):
@@ -234,7 +252,8 @@ def test_time_response_shapes_and_first_sample():
 @pytest.mark.parametrize("kwargs, message", [
     (dict(nc=0), "nc must be >= 1"), (dict(ns=-2), "ns must be >= 1"), (dict(nc=2.5), "whole number"),
     (dict(chord=np.nan), "chord must be a positive, finite"), (dict(semispan=np.inf), "semispan must be"),
-    (dict(chord=-1.0), "positive"),
+    (dict(chord=-1.0), "positive"), (dict(load_point=1.0), "load_point must be a fraction"),
+    (dict(load_point="front"), "load_point must be a number"),
 ])
 def test_bad_lattice(kwargs, message):
     with pytest.raises(ValueError, match=message):

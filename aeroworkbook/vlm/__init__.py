@@ -8,6 +8,7 @@
     A_d = harmonic(wing, modes, k, method="discrete")  # the discrete-time scheme's own harmonic solution
 """
 
+from .extrapolation import GridFit, grid_extrapolation
 from .harmonic import METHODS as _METHODS
 from .harmonic import harmonic
 from .lattice import Airfoil, RectangularWing
@@ -17,13 +18,11 @@ from .solver import Operators
 from .steady import steady, steady_pressure
 
 
-
 def harmonic_methods() -> tuple:
     """The names `harmonic` accepts for `method`; the first is the default."""
     return _METHODS
 
 
-__all__ = ["Airfoil", "RectangularWing", "Operators", "aero_data", "derivatives_at_zero", "harmonic",
-           "harmonic_methods",
-           "indicial_response", "motion_response", "richardson", "ring_history", "steady", "steady_pressure",
-           "time_response"]
+__all__ = ["Airfoil", "GridFit", "RectangularWing", "Operators", "aero_data", "derivatives_at_zero",
+           "grid_extrapolation", "harmonic", "harmonic_methods", "indicial_response", "motion_response", "richardson",
+           "ring_history", "steady", "steady_pressure", "time_response"]

@@ -46,7 +46,7 @@ METHODS = ("continuous", "discrete")
 
 #: The Taylor series of Phi is used for tau < a and blended into the sampled kernel over [a, a + 0.3]
 #: (semichords of travel), a = max(TAYLOR_END, the first reliable sample).  On the example's default
-#: grid the series with four Markov parameters matches the sampled kernel there to about 1e-3 of Phi(0).
+#: grid the series with four Markov parameters matches the sampled kernel there to within about 1 % of Phi(0).
 TAYLOR_END = 0.3
 _BLEND_WIDTH = 0.3
 #: The first samples of the kernel carry the nonmemory part and the start of the scheme.
@@ -199,7 +199,8 @@ class _ContinuousReference:
         xg, wg = legendre.leggauss(_PANEL_NODES)
         vals = np.einsum("qa,paij->pqij", _lagrange(np.linspace(-1.0, 1.0, _PANEL + 1), xg), Phi[idx])
         leg = np.array([legendre.Legendre.basis(d)(xg) for d in range(_PANEL_NODES)])  # (d, q)
-        self.coef = np.einsum("dq,q,pqij->pdij", leg, wg, vals) * ((2 * np.arange(_PANEL_NODES) + 1) / 2)[None, :, None, None]
+        norm = (2 * np.arange(_PANEL_NODES) + 1) / 2
+        self.coef = np.einsum("dq,q,pqij->pdij", leg, wg, vals) * norm[None, :, None, None]
         self.t_end = tau[idx[-1, -1]]
         # The tail beyond t_end closes int Phi = Q_st - A0 (exact at k = 0, Eq. 26): a decaying
         # exponential Phi(t_end) exp(-(tau - t_end) / lam) with that integral, continuous at t_end.

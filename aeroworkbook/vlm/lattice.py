@@ -4,7 +4,7 @@ Every element is the same rectangle, dx by dy; the ring of element (ic, is) runs
 edges, so the potential jump over the element equals the ring's strength gamma.  A positive ring
 has its leading-edge segment along +y: over its element the flow above is faster than below
 (Delta phi = phi_upper - phi_lower = gamma > 0 gives lift).  Collocation points are the element
-centres; pressures sit at the elements' leading edges (Eq. A2).
+centres; pressures sit at the elements' leading edges (Eq. A2), or at `load_point` of their chord.
 
 The kernels give the upward velocity w induced in the plane z = 0 (Biot-Savart); the boundary
 condition (A4) sets it equal to the surface's own normal velocity dZ/dt + dZ/dx (Eq. 6).
@@ -80,9 +80,13 @@ class _Lattice:
         """Element centres (X, Y), each (nc, ns): where the boundary condition (A4) holds."""
         return self.grid(0.5)
 
+    #: Where an element's load acts, as a fraction of its chord: 0 is the leading edge, where Eq. (A2)
+    #: places the pressure (the default); 0.25 is the quarter-element point of the classic VLM and DLM.
+    load_point: float = 0.0
+
     def pressure_points(self):
-        """Element leading edges (X, Y), each (nc, ns): where Eq. (A2) places the pressure."""
-        return self.grid(0.0)
+        """(X, Y), each (nc, ns): where the elements' loads act, Eq. (A2); the leading edges by default."""
+        return self.grid(self.load_point)
 
     def __repr__(self):
         return f"{type(self).__name__}({self._args()})"
@@ -97,7 +101,9 @@ class RectangularWing(_Lattice):
     alone, a wing of span `semispan` with two free tips.
     """
 
-    def __init__(self, chord: float = 2.0, semispan: float = 6.0, nc: int = 10, ns: int = 10, wall: bool = True):
+    def __init__(self, chord: float = 2.0, semispan: float = 6.0, nc: int = 10, ns: int = 10, wall: bool = True,
+                 load_point: float = 0.0):
+        self.load_point = _fraction("load_point", load_point)
         self.chord = _positive("chord", chord)
         self.semispan = _positive("semispan", semispan)
         self.nc = _count("nc", nc)
@@ -109,11 +115,13 @@ class RectangularWing(_Lattice):
         self.y_centres = 0.5 * (self.y_edges[:-1] + self.y_edges[1:])
 
     def _args(self):
-        return f"chord={self.chord:g}, semispan={self.semispan:g}, nc={self.nc}, ns={self.ns}, wall={self.wall}"
+        extra = f", load_point={self.load_point:g}" if self.load_point else ""
+        return f"chord={self.chord:g}, semispan={self.semispan:g}, nc={self.nc}, ns={self.ns}, wall={self.wall}{extra}"
 
     @property
     def key(self) -> tuple:
-        return ("RectangularWing", self.chord, self.semispan, self.nc, self.ns, self.wall)
+        base = ("RectangularWing", self.chord, self.semispan, self.nc, self.ns, self.wall)
+        return base + (("load_point", self.load_point),) if self.load_point else base
 
     @property
     def aspect_ratio(self) -> float:
@@ -207,6 +215,16 @@ def _positive(name, value) -> float:
         raise ValueError(f"{name} must be a positive number; got {value!r}") from None
     if not (np.isfinite(v) and v > 0):
         raise ValueError(f"{name} must be a positive, finite number; got {value!r}")
+    return v
+
+
+def _fraction(name, value) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number between 0 and 1; got {value!r}") from None
+    if not (np.isfinite(v) and 0.0 <= v < 1.0):
+        raise ValueError(f"{name} must be a fraction of the element chord, 0 <= {name} < 1; got {value!r}")
     return v
 
 

@@ -1,0 +1,66 @@
+"""Grid extrapolation of lattice quantities: A(nc, ns) = A* + a / nc + b / ns from three grids.
+
+The lattice's errors are first order in the element size (notebook 06), chordwise and spanwise
+separately, so three grids that are not on one line in (1/nc, 1/ns) fix A*, a and b entry by
+entry.  The neglected terms are of second order; `GridFit.error` estimates them as
+|A*| (e_c + e_s)^2, where e_c = |a| / (nc_0 |A*|) and e_s = |b| / (ns_0 |A*|) are the relative
+first-order corrections on the coarsest grid of the fit (nc_0, ns_0): the next term of a series
+whose terms shrink by the same ratio as the first.  It is an estimate, not a bound, and it is
+checked in tests/test_vlm.py against a grid the fit did not see.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["GridFit", "grid_extrapolation"]
+
+
+@dataclass(frozen=True)
+class GridFit:
+    """A* + a / nc + b / ns, entry by entry, with the grids it was fitted on."""
+
+    limit: np.ndarray        # A*, the extrapolated value
+    a: np.ndarray            # coefficient of 1 / nc
+    b: np.ndarray            # coefficient of 1 / ns
+    grids: tuple             # the (nc, ns) pairs of the fit
+
+    def predict(self, nc, ns) -> np.ndarray:
+        """The fitted A(nc, ns); nc = ns = inf gives the limit."""
+        return self.limit + self.a / nc + self.b / ns
+
+    @property
+    def error(self) -> np.ndarray:
+        """Estimated size of the neglected second-order terms, entry by entry (see the module)."""
+        nc0 = min(g[0] for g in self.grids)
+        ns0 = min(g[1] for g in self.grids)
+        scale = np.abs(self.limit)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            rel = np.where(scale > 0, (np.abs(self.a) / nc0 + np.abs(self.b) / ns0) / scale, 0.0)
+        return scale * rel**2
+
+
+def grid_extrapolation(grids, values) -> GridFit:
+    """Fit A(nc, ns) = A* + a / nc + b / ns to values on three grids.
+
+    grids: three (nc, ns) pairs, not all on one line in (1/nc, 1/ns) (e.g. (10, 10), (20, 10),
+    (10, 20)); values: three arrays of one shape (real or complex), one per grid.
+    """
+    grids = [tuple(g) for g in grids]
+    if len(grids) != 3 or any(len(g) != 2 for g in grids):
+        raise ValueError(f"grids must be three (nc, ns) pairs; got {grids!r}")
+    for nc, ns in grids:
+        for name, v in (("nc", nc), ("ns", ns)):
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1:
+                raise ValueError(f"{name} in grids must be a whole number >= 1; got {v!r}")
+    values = [np.asarray(v) for v in values]
+    if len(values) != 3 or len({v.shape for v in values}) != 1:
+        raise ValueError(f"values must be three arrays of one shape; got shapes {[v.shape for v in values]}")
+    M = np.array([[1.0, 1.0 / nc, 1.0 / ns] for nc, ns in grids])
+    if abs(np.linalg.det(M)) < 1e-12:
+        raise ValueError(f"the grids {grids} lie on one line in (1/nc, 1/ns): they cannot separate a and b")
+    shape = values[0].shape
+    coef = np.linalg.solve(M, np.stack([v.reshape(-1) for v in values]))
+    return GridFit(*(c.reshape(shape) for c in coef), grids=tuple(grids))
