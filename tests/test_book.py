@@ -87,7 +87,7 @@ def toy(tmp_path_factory):
     write_notebook(notebooks / "01-toy.ipynb", [
         markdown_cell("# 01 · A toy chapter\n\nThe lift slope\n\n$$\nC_{L\\alpha} = 2\\pi\n\\tag{A6}\n$$\n\n"
                       "back to [the start](00-start.ipynb)."),
-        markdown_cell("## Exercise\n\nWhat is $6 \\times 7$?"),
+        markdown_cell("## Exercise\n\nWhat is $6 \\times 7$? (Notebook 02 does not say; nor does `notebook 02`.)"),
         code_cell("answer = None", "None\n"),
         markdown_cell("The answer is $6 \\times 7 = 42$, as the cell below prints.", tags=["solution"]),
         code_cell("print(6 * 7)", "42\n", tags=["solution", "nbval-ignore-output"]),
@@ -104,9 +104,10 @@ def toy(tmp_path_factory):
 
 
 def toc(page: Path) -> list[str]:
-    """The chapters in the sidebar, in order."""
+    """The pages in the sidebar's table of contents, in order (the page itself links as '#')."""
     nav = page.read_text().split("bd-docs-nav", 1)[1].split("</nav>", 1)[0]
-    return re.findall(r'<li class="toctree-l1[^"]*"><a class="reference internal" href="([^"#]+)"', nav)
+    hrefs = re.findall(r'<li class="toctree-l1[^"]*">\s*<a class="(?:current )?reference internal" href="([^"]+)"', nav)
+    return [page.name if h == "#" else h for h in hrefs]
 
 
 def test_reading_order_follows_the_start_page_and_keeps_every_notebook():
@@ -125,13 +126,25 @@ def test_every_notebook_is_a_chapter_in_reading_order(book):
     order, _ = book_build.reading_order(NOTEBOOKS)
     for name in order:
         assert (book / f"{name}.html").is_file(), f"{name}.ipynb has no page in the book"
-    assert toc(book / "00-start.html") == [f"{n}.html" for n in order[1:]] + ["run-it-yourself.html"]
+    chapters = [f"{n}.html" for n in order] + ["run-it-yourself.html"]
+    assert toc(book / "00-start.html") == chapters
+    assert toc(book / "run-it-yourself.html") == chapters
     assert "00-start.html" in (book / "index.html").read_text()
+
+
+def test_run_it_yourself_gives_the_quick_start_and_every_command(book):
+    page = (book / "run-it-yourself.html").read_text()
+    commands = book_build.workbook_commands()
+    assert {"lab", "test", "book"} <= {cmd.split()[2] for cmd, _ in commands}
+    for cmd, _ in commands:
+        assert f'<span class="pre">{cmd.split()[-1]}</span>' in page, f"{cmd} is not on 'Run it yourself'"
+    for needed in ("bash workbook.sh lab", "bash workbook.sh test", "environment.yml", "voila"):
+        assert needed in re.sub(r"<[^>]+>", "", page), f"'Run it yourself' does not say {needed}"
 
 
 def test_a_notebook_missing_from_the_start_page_is_still_a_chapter(toy):
     html, proc = toy
-    assert toc(html / "00-start.html") == ["01-toy.html", "02-forgotten.html", "run-it-yourself.html"]
+    assert toc(html / "00-start.html") == ["00-start.html", "01-toy.html", "02-forgotten.html", "run-it-yourself.html"]
     assert "02-forgotten" in proc.stderr
 
 
@@ -194,6 +207,8 @@ def test_toy_solutions_and_widgets(toy):
     assert "Show the solution" in page
     assert "aw-widget-note" in page and "IntSlider(" not in page
     assert 'href="01-toy.html#exercise"' in (html / "00-start.html").read_text()
+    assert 'Notebook <a class="reference internal" href="02-forgotten.html"' in page   # a mention is a link
+    assert "<code class=\"docutils literal notranslate\"><span class=\"pre\">notebook</span>" in page  # code is not
 
 
 # ---------------------------------------------------------------------------------------- the browser
@@ -297,6 +312,8 @@ def check_site(html: Path, browser, screenshot: Path | None = None):
     site = Site(html, browser)
     try:
         seen_ids, links, solutions = {}, set(), 0
+        # The README's picture: the realization's chapter (03), else the first page with display equations.
+        pictured = next((p.name for p in pages(html) if p.name.startswith("03-")), None)
         for path in pages(html):
             rel = path.relative_to(html).as_posix()
             page = site.open(rel)
@@ -314,7 +331,8 @@ def check_site(html: Path, browser, screenshot: Path | None = None):
             seen_ids[rel] = set(report["ids"])
             links.update((rel, link) for link in report["links"])
             solutions += check_solutions(page, rel)
-            if screenshot is not None and rel == "03-augmented-system-and-realization.html":
+            if screenshot is not None and not screenshot.exists() and (
+                    rel == pictured or (pictured is None and page.locator("mjx-container[display='true']").count())):
                 take_screenshot(page, screenshot)
             page.close()
         for rel, link in sorted(links):
@@ -332,7 +350,7 @@ def check_site(html: Path, browser, screenshot: Path | None = None):
 
 
 def take_screenshot(page, path: Path):
-    """The realization's page at its first section (numbered equations), beside the table of contents."""
+    """A chapter at its first section, beside the table of contents."""
     page.locator("article.bd-article section h2").first.evaluate(
         "e => window.scrollBy(0, e.getBoundingClientRect().top - 70)")
     page.screenshot(path=str(path))

@@ -75,7 +75,7 @@ def discrete_from_operators(ops: Operators, k) -> np.ndarray:
     """A(k) of the discrete-time scheme from prepared operators; see `harmonic`."""
     k = _frequencies(k)
     dt = ops.lattice.dx
-    e, p1, p0 = ops._e, ops._p1, ops._p0
+    e, p1, p0 = ops.slice_te, ops.slice_p1, ops.slice_p0
     ns = ops.lattice.ns
     r = np.arange(1, ops.rows + 1)
     # Wake row r carries the trailing-edge strength of r steps ago: phase exp(-jk r dt).
@@ -107,7 +107,7 @@ def impulse_responses(ops: Operators, n_samples: int):
     """
     lat = ops.lattice
     ns, m, rows = lat.ns, ops.m, ops.rows
-    e, p1, p0 = ops._e, ops._p1, ops._p0
+    e, p1, p0 = ops.slice_te, ops.slice_p1, ops.slice_p0
     M = 1 << int(np.ceil(np.log2(max(2 * n_samples, rows + 2))))
     seq = np.zeros((M, ops.C.shape[1], ns))
     seq[1:rows + 1] = ops.C

@@ -124,11 +124,6 @@ class RectangularWing(_Lattice):
         return base + (("load_point", self.load_point),) if self.load_point else base
 
     @property
-    def aspect_ratio(self) -> float:
-        span = 2 * self.semispan if self.wall else self.semispan
-        return span / self.chord
-
-    @property
     def span_weight(self) -> float:
         """Width of one element in the force integrals (Eq. 4 over the wing, y >= 0)."""
         return self.dy

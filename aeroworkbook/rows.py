@@ -1,0 +1,119 @@
+"""Table 1 row by row: the paper's models, our lattice and PanelAero's DLM, element by element.
+
+Our lattice's torsion row of every memory quantity is 20-25 % above the paper's Table 1, its bending
+row about 8 % above and its control row about 9 % below (notebook 07).  These functions put the three
+sources side by side in the frequency domain, k = 0 .. 2, where an independent code can speak:
+
+* the paper: A(k) of the sixth-order model with the static condition built from the printed
+  Table 1 (the paper's best stable model, exact at k = 0 and to (jk)^-3 at large k);
+* our lattice: the continuous-time harmonic solution `vlm.harmonic` on the default grid, and
+  extrapolated to nc, ns -> infinity from three grids (`vlm.grid_extrapolation`);
+* the DLM: PanelAero's A(k), extrapolated the same way, from the shipped data (`aeroworkbook.dlm`).
+
+`steady_rows` repeats the steady part for any grid and load point in milliseconds, for the search
+of the paper's discretization.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+__all__ = ["FIT_GRIDS", "paper_response", "lattice_response", "lattice_extrapolated", "comparison",
+           "comparison_text", "row_ratios", "steady_rows"]
+
+#: The three lattice grids of the extrapolation (nc x ns on the semispan), as for the DLM data.
+FIT_GRIDS = ((10, 15), (20, 15), (10, 30))
+
+ROWS = ("bending", "torsion", "control")
+
+
+def _wing(grid, load_point=0.0):
+    from .vlm import RectangularWing
+
+    nc, ns = grid
+    return RectangularWing(chord=2.0, semispan=6.0, nc=nc, ns=ns, wall=True, load_point=load_point)
+
+
+def paper_response(k, p: int = 2, static: bool = True) -> np.ndarray:
+    """A(k) of the model of order m p built from the printed Table 1 (default: p = 2, static condition)."""
+    from . import paper
+    from .model import build_model
+    from .realization import IllConditionedWarning
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", IllConditionedWarning)       # Table 1's builds are; notebook 03
+        return build_model(paper.table1(), p, static).frequency_response(k)
+
+
+def lattice_response(k, grid=(20, 30), load_point: float = 0.0) -> np.ndarray:
+    """Our lattice's A(k) (continuous-time harmonic solution) on one grid, (len(k), 3, 3)."""
+    from .modes import paper_modes
+    from .vlm import harmonic
+
+    return harmonic(_wing(grid, load_point), paper_modes(), k)
+
+
+def lattice_extrapolated(k, grids=FIT_GRIDS, load_point: float = 0.0):
+    """`GridFit` of our lattice's A(k) over three grids: .limit is A* (nc, ns -> infinity)."""
+    from .vlm import grid_extrapolation
+
+    return grid_extrapolation(grids, [lattice_response(k, g, load_point) for g in grids])
+
+
+def comparison(default_grid=(20, 30), dlm_data=None) -> dict:
+    """Everything at the DLM data's frequencies: {'k', 'paper', 'lattice', 'lattice_extrapolated',
+    'lattice_error', 'dlm', 'dlm_error'}, each A (len(k), 3, 3), errors the fits' estimates."""
+    from . import dlm
+
+    ref = dlm.reference() if dlm_data is None else dlm_data
+    k = ref["k"]
+    fit = lattice_extrapolated(k)
+    return {"k": k, "paper": paper_response(k), "lattice": lattice_response(k, default_grid),
+            "lattice_extrapolated": fit.limit, "lattice_error": fit.error,
+            "dlm": ref["extrapolated"], "dlm_error": ref["error"]}
+
+
+def row_ratios(A, B, k_min: float = 0.0) -> np.ndarray:
+    """Per row i: the median over its columns and over k >= k_min of |A_ij| / |B_ij|, entries
+    smaller than 5 % of B's largest in that matrix left out.  (3,)"""
+    A, B = np.asarray(A), np.asarray(B)
+    out = []
+    for i in range(B.shape[1]):
+        ratios = []
+        for n in range(B.shape[0]):
+            big = np.abs(B[n]) > 0.05 * np.abs(B[n]).max()
+            ratios += list(np.abs(A[n, i][big[i]]) / np.abs(B[n, i][big[i]]))
+        out.append(np.median(ratios) if ratios else np.nan)
+    return np.array(out)
+
+
+def comparison_text(c: dict, row: int = 1, k_show=(0.0, 0.5, 1.0, 2.0)) -> str:
+    """One row of A(k) from the four sources, element by element, and each source's distance to the DLM."""
+    k = c["k"]
+    idx = [int(np.argmin(np.abs(k - kk))) for kk in k_show]
+    names = [("paper (Table 1, p = 2, static)", "paper"), ("lattice, 20 x 30", "lattice"),
+             ("lattice, extrapolated", "lattice_extrapolated"), ("DLM, extrapolated", "dlm")]
+    lines = [f"{ROWS[row]} row: A_{row + 1}j(k)"]
+    for j in range(3):
+        lines.append(f"  A_{row + 1}{j + 1}{'':28s}" + "".join(f"{f'k = {k[n]:g}':>26s}" for n in idx)
+                     + "   |A| / |A_DLM|, median over k")
+        nonzero = np.abs(c["dlm"][:, row, j]) > 0
+        for label, key in names:
+            vals = c[key][idx, row, j]
+            ratio = np.median(np.abs(c[key][nonzero, row, j]) / np.abs(c["dlm"][nonzero, row, j]))
+            lines.append(f"  {label:32s}" + "".join(f"{_fmt(v):>26s}" for v in vals) + f"   {ratio:6.3f}")
+    return "\n".join(lines)
+
+
+def _fmt(z) -> str:
+    return f"{z.real:.3f} {'+' if z.imag >= 0 else '-'} {abs(z.imag):.3f}j"
+
+
+def steady_rows(grid, load_point: float = 0.0) -> np.ndarray:
+    """Q_st = A0 + int Phi dt (Eq. 26) of the paper modes on `grid` with loads at `load_point`."""
+    from .modes import paper_modes
+    from .vlm import steady
+
+    return steady(_wing(grid, load_point), paper_modes())
