@@ -156,8 +156,8 @@ class _ContinuousReference:
     """Everything k-independent of the continuous solution; __call__(k) is cheap."""
 
     def __init__(self, ops: Operators):
+        from .fits import WINDOWS, derivatives_at_zero
         from .march import time_response
-        from .markov import WINDOWS, derivatives_at_zero
         from .steady import steady_from_operators
 
         lat = ops.lattice
