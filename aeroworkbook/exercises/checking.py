@@ -115,6 +115,21 @@ class Kind:
         return reference
 
 
+def _one_value(answer, what: str):
+    """The answer as a 0-d array, or a Feedback when it is a bool, text or an array (`what`: "number")."""
+    if isinstance(answer, (bool, np.bool_)):
+        return not_yet(f"give a {what}, not {answer}")
+    if isinstance(answer, str):
+        return not_yet(f"give a {what}, not the text {answer!r}")
+    try:
+        arr = np.asarray(answer)
+    except Exception:
+        return not_yet(f"give a {what}; got {type(answer).__name__}")
+    if arr.ndim != 0:
+        return not_yet(f"give one {what}, not an array of shape {arr.shape}")
+    return arr
+
+
 @dataclass
 class Number(Kind):
     """A real number, to `digits` significant figures."""
@@ -125,16 +140,9 @@ class Number(Kind):
         return f"a number to {_figures(self.digits)}"
 
     def parse(self, answer):
-        if isinstance(answer, (bool, np.bool_)):
-            return not_yet(f"give a number, not {answer}")
-        if isinstance(answer, str):
-            return not_yet(f"give a number, not the text {answer!r}")
-        try:
-            arr = np.asarray(answer)
-        except Exception:
-            return not_yet(f"give a number; got {type(answer).__name__}")
-        if arr.ndim != 0:
-            return not_yet(f"give one number, not an array of shape {arr.shape}")
+        arr = _one_value(answer, "number")
+        if isinstance(arr, Feedback):
+            return arr
         try:
             value = complex(arr.item())
         except (TypeError, ValueError):
@@ -269,14 +277,10 @@ class WholeNumber(Kind):
         return "a whole number"
 
     def parse(self, answer):
-        if isinstance(answer, (bool, np.bool_)):
-            return not_yet(f"give a whole number, not {answer}")
-        if isinstance(answer, str):
-            return not_yet(f"give a whole number, not the text {answer!r}")
+        arr = _one_value(answer, "whole number")
+        if isinstance(arr, Feedback):
+            return arr
         try:
-            arr = np.asarray(answer)
-            if arr.ndim != 0:
-                return not_yet(f"give one whole number, not an array of shape {arr.shape}")
             value = float(arr.item())
         except (TypeError, ValueError):
             return not_yet(f"give a whole number; got {answer!r}")
