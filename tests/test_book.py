@@ -183,6 +183,16 @@ def test_equation_numbers_and_cross_references_are_kept(book):
             assert href in page, f"{name}: the link to {target[0]}.ipynb{target[1]} is not a link in the book"
 
 
+def test_every_markdown_table_is_a_table(book):
+    """The equation map, the notation table and every other table of the text render as tables."""
+    order, _ = book_build.reading_order(NOTEBOOKS)
+    for name in order:
+        rows = re.findall(r"^\s*\|?\s*:?-{3,}:?\s*(?:\|\s*:?-{3,}:?\s*)+\|?\s*$", markdown_of(name), re.M)
+        tables = (book / f"{name}.html").read_text().count("<table")
+        assert tables >= len(rows), f"{name}: {len(rows)} tables in the text, {tables} in the book"
+    assert (book / "00-start.html").read_text().count("<table") >= 2     # the equation map, the notation
+
+
 def solution_count(name: str) -> int:
     nb = json.loads((NOTEBOOKS / f"{name}.ipynb").read_text())
     return sum("solution" in c.get("metadata", {}).get("tags", []) for c in nb["cells"])
