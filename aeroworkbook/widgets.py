@@ -533,8 +533,11 @@ def _live_canvas_class():
             self._force_full = True
             self.blit(bbox)
 
-        def _handle_message(self, object, content, buffers):
-            super()._handle_message(object, content, buffers)
+        def __init__(self, figure, *args, **kwargs):
+            super().__init__(figure, *args, **kwargs)
+            self.on_msg(self._resizing_off)
+
+        def _resizing_off(self, _widget, content, _buffers):
             if content.get("type") == "initialized":
                 # The front end turns resizing on once its kernel is live: a drag on the corner would
                 # resize the panel, not move anything the explorer shows.  Off again.
@@ -628,7 +631,7 @@ def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, ele
                             animated=True)
     blitters = [_Blitter(fig_poles, panels.draw_dynamic), _Blitter(fig_bode, panels.draw_dynamic)]
     fig_poles.subplots_adjust(left=0.17, right=0.96, top=0.92, bottom=0.13)
-    fig_bode.subplots_adjust(left=0.2, right=0.97, top=0.92, bottom=0.13, hspace=0.12)
+    fig_bode.subplots_adjust(left=0.17, right=0.97, top=0.92, bottom=0.13, hspace=0.12)
 
     busy = []
 
