@@ -15,18 +15,23 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import validation as _v
+
 __all__ = ["AeroData", "asymptotic_series", "nonmemory_response"]
 
 
+#: Reduced frequencies above this are refused: -k^2 A2 would overflow double precision.
+K_MAX = 1e150
+
+
 def _as_matrix(name: str, value, m: int | None) -> np.ndarray:
-    a = np.asarray(value, dtype=float)
+    a = _v.real_array(name, value)        # a real, finite copy: never a view of the caller's array
     if a.ndim != 2 or a.shape[0] != a.shape[1]:
         raise ValueError(f"{name} must be a square m x m matrix; got shape {a.shape}")
+    if m is None and a.shape[0] == 0:
+        raise ValueError(f"{name} must be m x m with m >= 1 (at least one mode); got shape {a.shape}")
     if m is not None and a.shape[0] != m:
         raise ValueError(f"{name} must be {m} x {m} like A2; got shape {a.shape}")
-    if not np.all(np.isfinite(a)):
-        bad = np.argwhere(~np.isfinite(a))[0]
-        raise ValueError(f"{name} has a non-finite entry {a[tuple(bad)]} at {tuple(int(i) for i in bad)}")
     return a
 
 
@@ -67,7 +72,7 @@ class AeroData:
         m = A2.shape[0]
         A1 = _as_matrix("A1", self.A1, m)
         A0 = _as_matrix("A0", self.A0, m)
-        mk = np.asarray(self.markov, dtype=float)
+        mk = _v.real_array("markov", self.markov)
         if mk.ndim == 2:
             mk = mk[None]
         if mk.ndim != 3 or mk.shape[1:] != (m, m):
@@ -82,11 +87,17 @@ class AeroData:
         mip = None
         if self.minus_int_phi is not None:
             mip = _as_matrix("minus_int_phi", self.minus_int_phi, m)
-        names = tuple(self.mode_names) if self.mode_names else tuple(f"mode {i + 1}" for i in range(m))
+        if isinstance(self.mode_names, str):
+            raise ValueError(f"mode_names must be a sequence of {m} names, not one string; got {self.mode_names!r}")
+        names = tuple(self.mode_names) if len(self.mode_names) else tuple(f"mode {i + 1}" for i in range(m))
         if len(names) != m:
-            raise ValueError(f"mode_names must name all {m} modes; got {len(names)}: {names}")
-        prec = float(self.precision)
-        if not (np.isfinite(prec) and 0 < prec < 1):
+            raise ValueError(f"mode_names must name all {m} modes; got {len(names)}: {_v.show(names)}")
+        if not all(isinstance(n, str) for n in names):
+            raise ValueError(f"mode_names must be strings; got {_v.show(names)}")
+        if not isinstance(self.source, str):
+            raise ValueError(f"source must be a string; got {_v.show(self.source)}")
+        prec = _v.number("precision", self.precision)
+        if not 0 < prec < 1:
             raise ValueError(f"precision must be a relative precision in (0, 1); got {self.precision!r}")
         for key, val in (("A2", A2), ("A1", A1), ("A0", A0), ("markov", mk), ("minus_int_phi", mip)):
             if val is not None:
@@ -122,7 +133,7 @@ class AeroData:
 
     def asymptotic_series(self, k, n_terms: int | None = None) -> np.ndarray:
         """Eq. (23) truncated after n_terms Markov terms (all the data hold by default)."""
-        n_terms = self.n_markov if n_terms is None else n_terms
+        n_terms = self.n_markov if n_terms is None else _v.integer("n_terms", n_terms)
         if not 0 <= n_terms <= self.n_markov:
             raise ValueError(
                 f"n_terms must be between 0 and {self.n_markov} (the Markov parameters held); got {n_terms}")
@@ -146,11 +157,11 @@ class AeroData:
 
 
 def _reduced_frequencies(k) -> np.ndarray:
-    k = np.atleast_1d(np.asarray(k, dtype=float))
-    if k.ndim != 1:
-        raise ValueError(f"k must be a scalar or a 1-D array of reduced frequencies; got shape {k.shape}")
-    if not np.all(np.isfinite(k)):
-        raise ValueError(f"reduced frequencies must be finite; got {k[~np.isfinite(k)][:3]}")
+    """k as a 1-D array of finite real reduced frequencies, |k| <= K_MAX (ValueError otherwise)."""
+    k = _v.real_vector("k (reduced frequencies)", k)
+    if np.any(np.abs(k) > K_MAX):
+        raise ValueError(f"k (reduced frequencies) must not exceed {K_MAX:g} in magnitude (A(k) ~ k^2 overflows); "
+                         f"got {np.abs(k).max():g}")
     return k
 
 

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import validation as _v
+
 __all__ = ["state_matrix"]
 
 
@@ -23,8 +25,10 @@ def state_matrix(model, masses, k_modes=None, nu: float = 0.0, stiffness=None) -
     K = diag(m_i k_i^2)), or pass `stiffness`, the m x m stiffness matrix in the paper's time b / V;
     nu: the mass ratio rho b^3 / (2 reference mass) of the Nomenclature.
     """
+    if not all(hasattr(model, name) for name in ("A2", "A1", "A0", "F", "G", "H")):
+        raise TypeError(f"model must be a finite-state model (from build_model); got {type(model).__name__}")
     m = model.m
-    M = np.asarray(masses, dtype=float)
+    M = _v.real_array("masses", masses)
     if M.ndim == 1:
         if M.shape != (m,):
             raise ValueError(f"masses need one value per mode ({m}); got shape {M.shape}")
@@ -36,15 +40,16 @@ def state_matrix(model, masses, k_modes=None, nu: float = 0.0, stiffness=None) -
     if stiffness is None:
         if k_modes is None:
             raise ValueError("give k_modes (reduced natural frequencies) or a stiffness matrix")
-        k_modes = np.asarray(k_modes, dtype=float)
+        k_modes = _v.real_array("k_modes", k_modes)
         if k_modes.shape != (m,):
             raise ValueError(f"k_modes need one value per mode ({m}); got shape {k_modes.shape}")
         K = np.diag(np.diag(M) * k_modes**2)
     else:
-        K = np.asarray(stiffness, dtype=float)
+        K = _v.real_array("stiffness", stiffness)
         if K.shape != (m, m):
             raise ValueError(f"the stiffness matrix must be {m} x {m}; got shape {K.shape}")
-    if not (np.isfinite(nu) and nu >= 0):
+    nu = _v.number("nu", nu)
+    if nu < 0:
         raise ValueError(f"nu must be a non-negative mass ratio; got {nu!r}")
     Mt = M - nu * model.A2
     N = model.order

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.linalg import logm
 
+from . import validation as _v
 from .model import FiniteStateModel
 
 __all__ = ["RationalApproximation", "roger", "minimum_state", "era"]
@@ -59,8 +60,11 @@ class RationalApproximation:
 
 
 def _check(k, A):
-    k = np.asarray(k, dtype=float)
-    A = np.asarray(A, dtype=complex)
+    k = _v.real_array("k", k)
+    A = np.asarray(A)
+    if A.dtype.kind not in "biufc" or not np.all(np.isfinite(A)):
+        raise ValueError(f"A must be a finite (complex) array (K, m, m); got {_v.show(A)}")
+    A = A.astype(complex)
     if k.ndim != 1 or A.ndim != 3 or A.shape[0] != k.size or A.shape[1] != A.shape[2]:
         raise ValueError(f"need k (K,) and A (K, m, m); got {k.shape} and {A.shape}")
     if not np.all(np.isfinite(k)) or np.any(k < 0):
@@ -69,8 +73,8 @@ def _check(k, A):
 
 
 def _lags(lags):
-    lags = np.atleast_1d(np.asarray(lags, dtype=float))
-    if lags.size < 1 or np.any(lags <= 0) or not np.all(np.isfinite(lags)):
+    lags = np.atleast_1d(_v.real_array("lags", lags))
+    if lags.ndim != 1 or lags.size < 1 or np.any(lags <= 0) or not np.all(np.isfinite(lags)):
         raise ValueError(f"lags must be positive numbers (the poles are -lags); got {lags}")
     return lags
 
@@ -106,9 +110,14 @@ def roger(k, A, lags, weights=None) -> RationalApproximation:
                                   "weights": "uniform" if weights is None else "given"})
 
 
+#: More alternating least-squares sweeps than this never change the fit (60 is the default).
+MAX_ITERATIONS = 10_000
+
+
 def minimum_state(k, A, lags, iterations: int = 60, weights=None, seed: int = 0) -> RationalApproximation:
     """Karpel's minimum-state approximation with N = len(lags) states, by alternating least squares."""
     k, A = _check(k, A)
+    iterations = _v.integer("iterations", iterations, minimum=1, maximum=MAX_ITERATIONS)
     lags = _lags(lags)
     m = A.shape[1]
     N = lags.size
@@ -157,6 +166,13 @@ def era(data, order: int, rows: int | None = None):
     Returns a FiniteStateModel (method 'era') with the data's nonmemory part; the choices made are
     stated in its `source`.
     """
+    from .aerodata import AeroData
+
+    if not isinstance(data, AeroData):
+        raise ValueError(f"data must be an AeroData from aeroworkbook.vlm.aero_data; got {_v.show(data)}")
+    order = _v.integer("order", order, minimum=1)
+    if rows is not None:
+        rows = _v.integer("rows", rows, minimum=1)
     if "phi" not in data.meta:
         raise ValueError("ERA needs the sampled time response: pass AeroData from aeroworkbook.vlm.aero_data")
     t, phi = data.meta["t"], data.meta["phi"]

@@ -7,13 +7,11 @@ computed by the package, never typed in.
 
 from __future__ import annotations
 
-import warnings
-
 import numpy as np
 
 from . import paper
 from .model import build_model
-from .realization import IllConditionedWarning, required_markov
+from .realization import required_markov
 
 __all__ = ["Feedback", "check_markov_count", "check_p1_poles", "check_static_gain", "check_generalized_mass",
            "check_bending_steady_column", "check_added_mass_2d", "check_derivative_order",
@@ -117,9 +115,7 @@ def check_p1_poles(answer, data=None) -> Feedback:
     if (missing := _missing(answer)) is not None:
         return missing
     data = paper.table1() if data is None else data
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", IllConditionedWarning)
-        expected = np.sort_complex(build_model(data, 1).poles())
+    expected = np.sort_complex(build_model(data, 1).poles())
     got = _as_poles(answer)
     if got is None:
         return Feedback(False, f"give the poles as a list or array of numbers; got {answer!r}")
@@ -146,10 +142,8 @@ def check_static_gain(answer, p: int = 2, data=None) -> Feedback:
     if (missing := _missing(answer)) is not None:
         return missing
     data = paper.table1() if data is None else data
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", IllConditionedWarning)
-        stat = build_model(data, p, static=True)
-        plain = build_model(data, p, static=False)
+    stat = build_model(data, p, static=True)
+    plain = build_model(data, p, static=False)
     expected = stat.markov(-1)
     return _matrix_feedback(
         answer, expected, "H F^-1 G equals -int Phi dt (Table 1): the model is exact at k = 0.",

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import validation as _v
 from .aeroelastic import state_matrix
 from .model import build_model
 from .theodorsen import airfoil_A, airfoil_aero_data
@@ -43,18 +44,21 @@ class ModalSystem:
     """M q'' + K q = nu U^2 f in tau = omega_ref t; M may be coupled, K is in omega_ref units."""
 
     def __init__(self, M, K, nu: float):
-        M = np.asarray(M, dtype=float)
-        K = np.asarray(K, dtype=float)
-        if M.ndim != 2 or M.shape != K.shape or M.shape[0] != M.shape[1]:
+        M = _v.real_array("M", M)
+        K = _v.real_array("K", K)
+        if M.ndim != 2 or M.shape != K.shape or M.shape[0] != M.shape[1] or M.shape[0] == 0:
             raise ValueError(f"M and K must be square and alike; got {M.shape} and {K.shape}")
         if np.any(np.linalg.eigvalsh(0.5 * (M + M.T)) <= 0):
-            raise ValueError("the mass matrix must be positive definite")
-        if not (np.isfinite(nu) and nu > 0):
-            raise ValueError(f"nu must be a positive mass ratio; got {nu!r}")
+            raise ValueError("the mass matrix M must be positive definite")
+        nu = _v.positive("nu", nu)
         self.M, self.K, self.nu = M, K, float(nu)
 
     def pk_roots(self, U: float, A_of_k, tol: float = 1e-10, max_iter: int = 200) -> np.ndarray:
         """The m aeroelastic roots p (Im p >= 0) at speed U by the p-k iteration, k = Im(p) / U."""
+        U = _v.positive("U", U)
+        if not callable(A_of_k):
+            raise ValueError(f"A_of_k must be a function k -> A(k); got {_v.show(A_of_k)}")
+        max_iter = _v.integer("max_iter", max_iter, minimum=1)
         Minv = np.linalg.inv(self.M)
         w0 = np.sort(np.sqrt(np.abs(np.linalg.eigvals(Minv @ self.K).real)))
         roots = []
@@ -86,6 +90,8 @@ class ModalSystem:
 
         ValueError if the aerodynamic model is unstable by itself (every speed would be unstable).
         """
+        if not all(hasattr(model, name) for name in ("is_stable", "poles", "A2", "F")):
+            raise TypeError(f"model must be a finite-state model (from build_model); got {type(model).__name__}")
         if not model.is_stable():
             raise ValueError(f"the aerodynamic model ({model.name}) is itself unstable: poles "
                              f"{np.round(model.poles(), 4)}; there is no flutter boundary to find")
@@ -105,9 +111,8 @@ class TypicalSection(ModalSystem):
     """
 
     def __init__(self, a: float, e: float, mu: float, r2: float, sigma: float):
-        for name, val in (("a", a), ("e", e), ("mu", mu), ("r2", r2), ("sigma", sigma)):
-            if not np.isfinite(val):
-                raise ValueError(f"{name} must be finite; got {val!r}")
+        a, e, mu, r2, sigma = (_v.number(name, val) for name, val in
+                               (("a", a), ("e", e), ("mu", mu), ("r2", r2), ("sigma", sigma)))
         if mu <= 0 or r2 <= 0 or sigma <= 0:
             raise ValueError(f"mu, r2 and sigma must be positive; got mu={mu}, r2={r2}, sigma={sigma}")
         if not -1 <= a <= 1:
@@ -142,7 +147,13 @@ class TypicalSection(ModalSystem):
         return super().flutter_state_space(self.aero_model(p, static), U_max, n_scan)
 
 
+#: The largest speed scan that a flutter search accepts (each point is an eigenvalue problem).
+MAX_SCAN = 100_000
+
+
 def _boundary(roots_of_U, U_max, n_scan, method) -> FlutterPoint:
+    U_max = _v.positive("U_max", U_max)
+    n_scan = _v.integer("n_scan", n_scan, minimum=2, maximum=MAX_SCAN)
     Us = np.linspace(U_max / n_scan, U_max, n_scan)
     growth = np.array([np.max(roots_of_U(U).real) for U in Us])
     crossing = np.flatnonzero((growth[:-1] < 0) & (growth[1:] >= 0))
@@ -164,8 +175,10 @@ def _boundary(roots_of_U, U_max, n_scan, method) -> FlutterPoint:
 def interpolate_A(k_grid, A):
     """A function k -> A(k), interpolating tabulated A (len(k_grid), m, m) linearly in log k
     (real and imaginary parts), for p-k with a harmonic "vortex method" A(k)."""
-    k_grid = np.asarray(k_grid, dtype=float)
+    k_grid = _v.real_array("k_grid", k_grid)
     A = np.asarray(A)
+    if A.dtype.kind not in "biufc" or not np.all(np.isfinite(A)):
+        raise ValueError(f"A must be a finite array of (complex) numbers; got {_v.show(A)}")
     if k_grid.ndim != 1 or A.shape[0] != k_grid.size or np.any(np.diff(k_grid) <= 0) or k_grid[0] <= 0:
         raise ValueError("k_grid must be increasing and positive, with one A(k) per value")
     logk = np.log(k_grid)

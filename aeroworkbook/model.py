@@ -18,6 +18,14 @@ __all__ = ["FiniteStateModel", "build_model", "simulate"]
 
 METHODS = ("hankel", "svd")
 
+#: The default relative threshold of method='svd' for exact data: singular values of the balanced
+#: S0 below 1e-10 of the largest are round-off (for data of relative precision eps, the noise
+#: singular values lie near 1e-15 to 1e-13 of the largest; 1e-10 keeps a margin above them).
+SVD_RTOL = 1e-10
+
+#: The asymptotic series (25) is a few terms long in practice; more than this is a mistake.
+MAX_SERIES_TERMS = 1000
+
 
 @dataclass(frozen=True)
 class FiniteStateModel:
@@ -40,6 +48,7 @@ class FiniteStateModel:
     method: str = "hankel"
     cond_S0: float = 1.0
     hankel_sv: np.ndarray | None = None
+    conditioning: _r.Conditioning | None = None
 
     @property
     def m(self) -> int:
@@ -71,7 +80,7 @@ class FiniteStateModel:
 
     def markov(self, n: int) -> np.ndarray:
         """The model's n-th Markov parameter H F^n G (Eq. 17); n = -1 gives H F^-1 G (Eq. 28)."""
-        n = _v.integer("n", n)
+        n = _v.integer("n", n, minimum=-MAX_SERIES_TERMS, maximum=MAX_SERIES_TERMS)
         if self.order == 0:
             return np.zeros((self.m, self.m))
         if n >= 0:
@@ -156,7 +165,12 @@ class FiniteStateModel:
             Gd = np.linalg.solve(V, self.G.astype(complex))
             return np.einsum("ai,ki,ib->kab", Hd, 1.0 / (1j * k[:, None] - lam[None, :]), Gd)
         eye = np.eye(self.order)
-        X = np.linalg.solve(1j * k[:, None, None] * eye - self.F, np.broadcast_to(self.G, (k.size, *self.G.shape)))
+        try:
+            X = np.linalg.solve(1j * k[:, None, None] * eye - self.F,
+                                np.broadcast_to(self.G, (k.size, *self.G.shape)))
+        except np.linalg.LinAlgError:
+            raise ValueError("jk I - F is singular at one of the k: the model has a pole on the imaginary axis "
+                             f"(poles {np.array2string(self.poles(), precision=4)})") from None
         return self.H @ X
 
     def nonmemory_response(self, k) -> np.ndarray:
@@ -177,8 +191,7 @@ class FiniteStateModel:
 
     def asymptotic_series(self, k, n_terms: int) -> np.ndarray:
         """Eq. (25) truncated after n_terms Markov terms: ... + sum_{n < n_terms} (jk)^-(n+1) H F^n G."""
-        if n_terms < 0:
-            raise ValueError(f"n_terms must be >= 0; got {n_terms}")
+        n_terms = _v.integer("n_terms", n_terms, minimum=0, maximum=MAX_SERIES_TERMS)
         return asymptotic_series(self.A2, self.A1, self.A0, [self.markov(n) for n in range(n_terms)], k)
 
     def diagonal(self):
@@ -218,19 +231,23 @@ def build_model(data: AeroData, p: int, static: bool = False, method: str = "han
         Impose the static condition H F^-1 G = -int Phi dt (Eq. 28) in place of the last
         Markov condition (Eq. 29), so that the model is exact at k = 0.
     method : 'hankel' or 'svd'
-        'hankel' is the paper's F = S0^-1 S1 (Eq. 19); it warns when S0 is ill-conditioned for
-        the data's precision and fails when S0 is singular. 'svd' truncates S0 to its numerical
-        rank (the paper's footnote): `rank`, or the singular values above `rtol` * largest, with
-        rtol = data.precision by default (what lies below the data's precision is noise).
+        'hankel' is the paper's F = S0^-1 S1 (Eq. 19); it fails when S0 is singular. 'svd'
+        truncates S0 to its numerical rank (the paper's footnote): `rank`, or the singular values
+        above `rtol` * largest, with rtol = max(data.precision, SVD_RTOL) by default (what lies
+        below the data's precision is noise).  Both judge S0 balanced per mode, so a change of
+        a mode's units changes neither the rank nor the poles.
 
-    An unstable model is returned, not refused: check `is_stable()`.
+    `model.conditioning` holds cond(S0) and the estimated error of each pole for the data's
+    precision; when a pole may be off by more than 1 % an IllConditionedWarning says so, once
+    per data set (see `realization.conditioning`).  An unstable model is returned, not refused:
+    check `is_stable()`.
     """
     if not isinstance(data, AeroData):
         raise ValueError(f"data must be an AeroData; got {type(data).__name__}")
     p = _r.check_order(p)
-    static = bool(static)
+    static = _v.flag("static", static)
     if method not in METHODS:
-        raise ValueError(f"method must be one of {METHODS}; got {method!r}")
+        raise ValueError(f"method must be one of {METHODS}; got {_v.show(method)}")
     if (rank is not None or rtol is not None) and method != "svd":
         raise ValueError("rank and rtol apply to method='svd' only")
     seq = _r.markov_sequence(data, p, static)
@@ -239,17 +256,21 @@ def build_model(data: AeroData, p: int, static: bool = False, method: str = "han
     if p == 0:
         F, G, H, _ = _r.partial_realization(np.zeros((0, data.m, data.m)), 0)
         return FiniteStateModel(F=F, G=G, H=H, **common)
-    sv = _r.hankel_singular_values(seq, p)
     if method == "hankel":
         F, G, H, cond = _r.partial_realization(seq, p, data.precision)
+        sv = _r.hankel_singular_values(seq, p, balanced=True)
     else:
         if rank is None and rtol is None:
-            rtol = max(data.precision, data.m * p * np.finfo(float).eps)
+            rtol = max(data.precision, SVD_RTOL)
         F, G, H, sv = _r.svd_realization(seq, p, rank=rank, rtol=rtol)
         cond = sv[0] / sv[F.shape[0] - 1]
+    conditioning = _r.conditioning(data, p, static, method, rank=F.shape[0] if method == "svd" else None,
+                                   report_it=False)
+    _r.report(data, conditioning)
     if static:
         H = _r.static_condition(F, G, H)
-    return FiniteStateModel(F=F, G=G, H=H, cond_S0=float(cond), hankel_sv=sv, **common)
+    return FiniteStateModel(F=F, G=G, H=H, cond_S0=float(cond), hankel_sv=sv, conditioning=conditioning,
+                            **common)
 
 
 def simulate(model: FiniteStateModel, t, q, qd, qdd) -> np.ndarray:
@@ -257,8 +278,15 @@ def simulate(model: FiniteStateModel, t, q, qd, qdd) -> np.ndarray:
     `scipy.signal.lsim` on `model.to_scipy()` (starting from z = 0).  t (L,) uniform, q etc. (L, m)."""
     from scipy import signal
 
-    t = np.asarray(t, dtype=float)
-    q, qd, qdd = (np.asarray(a, dtype=float) for a in (q, qd, qdd))
+    if not all(hasattr(model, name) for name in ("A2", "A1", "A0", "order", "to_scipy")):
+        raise TypeError(f"model must be a finite-state model (from build_model); got {type(model).__name__}")
+    t = _v.real_vector("t", t)
+    if t.size < 2 or not np.allclose(np.diff(t), t[1] - t[0], rtol=1e-6, atol=0) or t[1] <= t[0]:
+        raise ValueError(f"t must be at least two increasing, uniformly spaced times; got {_v.show(t)}")
+    q, qd, qdd = (_v.real_array(name, a, ndim=2) for name, a in (("q", q), ("qd", qd), ("qdd", qdd)))
+    for name, a in (("q", q), ("qd", qd), ("qdd", qdd)):
+        if a.shape != (t.size, model.m):
+            raise ValueError(f"{name} must have shape (len(t), m) = ({t.size}, {model.m}); got {a.shape}")
     f = qdd @ model.A2.T + qd @ model.A1.T + q @ model.A0.T
     if model.order:
         _, memory, _ = signal.lsim(model.to_scipy(), q, t, interp=True)

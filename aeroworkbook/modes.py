@@ -12,7 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Mode", "paper_modes", "bending", "torsion", "control", "heave", "pitch", "generalized_mass",
+from . import validation as _v
+
+__all__ = ["Mode", "check_modes", "paper_modes", "bending", "torsion", "control", "heave", "pitch", "generalized_mass",
            "deflection", "downwash", "generalized_forces"]
 
 
@@ -24,6 +26,13 @@ class Mode:
     Z: Callable
     dZdx: Callable
 
+    def __post_init__(self):
+        if not isinstance(self.name, str):
+            raise ValueError(f"a Mode's name must be a string; got {_v.show(self.name)}")
+        for label, fn in (("Z", self.Z), ("dZdx", self.dZdx)):
+            if not callable(fn):
+                raise ValueError(f"mode {self.name!r}: {label} must be a callable f(x, y); got {_v.show(fn)}")
+
     def evaluate(self, x, y):
         """(Z, dZ/dx) at the points (x, y); ValueError if the mode returns a wrong shape or NaN."""
         x = np.asarray(x, dtype=float)
@@ -32,9 +41,12 @@ class Mode:
         out = []
         for label, fn in (("Z", self.Z), ("dZ/dx", self.dZdx)):
             try:
-                val = np.asarray(fn(x, y), dtype=float)
+                raw = np.asarray(fn(x, y))
             except Exception as exc:  # a user's callable: say which mode failed
                 raise ValueError(f"mode {self.name!r}: {label}(x, y) raised {type(exc).__name__}: {exc}") from exc
+            if raw.dtype.kind not in "biuf":
+                raise ValueError(f"mode {self.name!r}: {label}(x, y) must return real numbers; got dtype {raw.dtype}")
+            val = raw.astype(float)
             if val.shape != shape:
                 try:
                     val = np.broadcast_to(val, shape)
@@ -46,6 +58,19 @@ class Mode:
                                  f"{np.count_nonzero(~np.isfinite(val))} of {val.size} points")
             out.append(np.array(val))
         return out[0], out[1]
+
+
+def check_modes(modes) -> list:
+    """modes as a non-empty list of Mode (ValueError naming what else was given)."""
+    if isinstance(modes, (Mode, str)) or modes is None:
+        raise ValueError(f"modes must be a list of aeroworkbook.modes.Mode; got {_v.show(modes)}")
+    try:
+        out = list(modes)
+    except TypeError:
+        raise ValueError(f"modes must be a list of aeroworkbook.modes.Mode; got {_v.show(modes)}") from None
+    if not out or not all(isinstance(mo, Mode) for mo in out):
+        raise ValueError(f"modes must be a non-empty list of aeroworkbook.modes.Mode; got {_v.show(out)}")
+    return out
 
 
 def bending() -> Mode:
@@ -65,6 +90,12 @@ def torsion() -> Mode:
 
 def control(hinge: float = 0.2, inboard: float = 3.6, tip: float = 6.0) -> Mode:
     """Control surface, Eq. (30): Z = -(x - 0.2) on 0.2 <= x <= 1, 3.6 <= y <= 6, zero elsewhere."""
+    hinge, inboard, tip = (_v.number(n, v) for n, v in (("hinge", hinge), ("inboard", inboard), ("tip", tip)))
+    if not -1.0 <= hinge < 1.0:
+        raise ValueError(f"hinge must lie on the chord, -1 <= hinge < 1; got {hinge}")
+    if not 0.0 <= inboard < tip:
+        raise ValueError(f"the control surface needs 0 <= inboard < tip; got inboard = {inboard}, tip = {tip}")
+
     def inside(x, y):
         x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
         return (x >= hinge) & (x <= 1.0) & (y >= inboard) & (y <= tip)
@@ -86,6 +117,7 @@ def heave() -> Mode:
 
 def pitch(about: float = 0.0) -> Mode:
     """Nose-up pitch about x = about: Z = -(x - about)."""
+    about = _v.number("about", about)
     return Mode(f"pitch about x = {about:g}", lambda x, y: -(np.asarray(x) - about) + 0 * np.asarray(y),
                 lambda x, y: -np.ones(np.broadcast(x, y).shape))
 
@@ -95,17 +127,27 @@ def generalized_mass(mode: Mode, mu=1.0, chord: float = 2.0, semispan: float = 6
 
     mu: a constant or a callable mu(x, y), the dimensionless mass distribution.
     """
+    if not isinstance(mode, Mode):
+        raise ValueError(f"mode must be an aeroworkbook.modes.Mode; got {_v.show(mode)}")
+    chord, semispan = _v.positive("chord", chord), _v.positive("semispan", semispan)
+    n = _v.integer("n", n, minimum=1)
+    _v.check_memory(6 * 8.0 * n * n, f"generalized_mass with n = {n}", "use a smaller n")
+    if not callable(mu):
+        mu = _v.number("mu", mu)
+        if mu < 0:
+            raise ValueError(f"mu must be a non-negative mass distribution; got {mu}")
     x = -chord / 2 + (np.arange(n) + 0.5) * chord / n
     y = (np.arange(n) + 0.5) * semispan / n
     X, Y = np.meshgrid(x, y, indexing="ij")
     Z, _ = mode.evaluate(X, Y)
-    mass = mu(X, Y) if callable(mu) else mu
+    mass = _v.real_array("mu(x, y)", mu(X, Y)) if callable(mu) else mu
     return float(np.sum(mass * Z**2) * (chord / n) * (semispan / n))
 
 
 def deflection(modes, q, x, y) -> np.ndarray:
     """Z_a(x, y) = sum_i Z_a_i(x, y) q_i, the modal expansion of Eq. (1)."""
-    q = np.asarray(q, dtype=float)
+    modes = check_modes(modes)
+    q = _v.real_array("q", q)
     if q.shape != (len(modes),):
         raise ValueError(f"q must hold one coordinate per mode ({len(modes)}); got shape {q.shape}")
     return sum(qi * mode.evaluate(x, y)[0] for mode, qi in zip(modes, q))
@@ -113,8 +155,9 @@ def deflection(modes, q, x, y) -> np.ndarray:
 
 def downwash(modes, q, qdot, x, y) -> np.ndarray:
     """w(x, y) = sum_i (dZ_i/dx q_i + Z_i dq_i/dt), the downwash of the modes, Eq. (6)."""
-    q = np.asarray(q, dtype=float)
-    qdot = np.asarray(qdot, dtype=float)
+    modes = check_modes(modes)
+    q = _v.real_array("q", q)
+    qdot = _v.real_array("qdot", qdot)
     if q.shape != (len(modes),) or qdot.shape != q.shape:
         raise ValueError(f"q and qdot must hold one value per mode ({len(modes)}); got {q.shape}, {qdot.shape}")
     total = 0.0

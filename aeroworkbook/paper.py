@@ -129,8 +129,10 @@ def _table2() -> dict:
                 lam.append(np.conj(lam_i))
                 g.append(np.conj(g_i))
                 h.append(np.conj(h_i))
-        out[key] = PrintedTriplet(key, f"Table {key}: {caption}", p, static,
-                                  np.array(lam), np.array(g), np.array(h).T)
+        arrays = [np.array(lam), np.array(g), np.array(h).T]
+        for a in arrays:
+            a.setflags(write=False)      # the printed table is shared by every call: read-only
+        out[key] = PrintedTriplet(key, f"Table {key}: {caption}", p, static, *arrays)
     return out
 
 

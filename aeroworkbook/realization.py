@@ -14,10 +14,13 @@ to the numerical rank (Ho and Kalman's algorithm).
 
 from __future__ import annotations
 
-import operator
+import hashlib
 import warnings
+from dataclasses import dataclass
 
 import numpy as np
+
+from . import validation as _v
 
 __all__ = [
     "IllConditionedWarning",
@@ -28,12 +31,17 @@ __all__ = [
     "hankel_singular_values",
     "partial_realization",
     "svd_realization",
+    "balance",
+    "Conditioning",
+    "conditioning",
+    "forget_reports",
+    "match_poles",
     "static_condition",
     "diagonalize",
 ]
 
-#: S0 is called ill-conditioned when cond(S0) times the data's relative precision exceeds this:
-#: the relative error of the realized triplet may then exceed about 1 %.
+#: A model is called ill-conditioned when a pole may be off by more than this fraction of its
+#: magnitude for data of their stated precision (see `conditioning`).
 ILL_CONDITIONED = 1e-2
 
 
@@ -41,20 +49,13 @@ class IllConditionedWarning(UserWarning):
     """The Hankel matrix S0 (or an eigenvector matrix) is ill-conditioned for the data's precision."""
 
 
-def check_order(p) -> int:
+def check_order(p, name: str = "p") -> int:
     """p must be a non-negative integer (the degree of approximation of Eq. 17)."""
-    if isinstance(p, bool):
-        raise ValueError(f"p must be a non-negative integer; got {p!r}")
     try:
-        p_int = operator.index(p)
-    except TypeError:
-        if isinstance(p, float) and float(p).is_integer():
-            p_int = int(p)
-        else:
-            raise ValueError(f"p must be a non-negative integer; got {p!r}") from None
-    if p_int < 0:
-        raise ValueError(f"p must be a non-negative integer (p = 0 is the nonmemory model); got {p!r}")
-    return p_int
+        return _v.integer(name, p, minimum=0)
+    except ValueError:
+        raise ValueError(f"{name} must be a non-negative integer (p = 0 is the nonmemory model); "
+                         f"got {_v.show(p)}") from None
 
 
 def required_markov(p: int, static: bool) -> int:
@@ -103,8 +104,9 @@ def hankel(seq, p: int, shift: int = 0) -> np.ndarray:
     shift = 0 gives S0 (Phi_0 .. Phi_{2p-2}), shift = 1 gives S1 (Phi_1 .. Phi_{2p-1}).
     seq has shape (n, m, m), or (..., n, m, m) for a batch of sequences.
     """
-    seq = np.asarray(seq, dtype=float)
+    seq = _sequence(seq)
     p = check_order(p)
+    shift = _v.integer("shift", shift, minimum=0)
     if seq.shape[-3] < 2 * p - 1 + shift:
         raise ValueError(
             f"a {p}-block Hankel matrix with shift {shift} needs {2 * p - 1 + shift} blocks; got {seq.shape[-3]}")
@@ -115,13 +117,25 @@ def hankel(seq, p: int, shift: int = 0) -> np.ndarray:
     return np.concatenate(rows, axis=-2).reshape(*seq.shape[:-3], m * p, m * p)
 
 
+def _sequence(seq) -> np.ndarray:
+    """seq as a real, finite (..., n, m, m) array of Markov parameter blocks."""
+    seq = _v.real_array("seq (Markov parameters)", seq)
+    if seq.ndim < 3 or seq.shape[-1] != seq.shape[-2] or seq.shape[-1] == 0:
+        raise ValueError(f"seq (Markov parameters) must have shape (n, m, m), m >= 1; got {seq.shape}")
+    return seq
+
+
 def transition_matrix(seq, p: int) -> np.ndarray:
     """F = S0^-1 S1 of Eq. (19); seq may be a batch (..., 2p, m, m)."""
     return np.linalg.solve(hankel(seq, p, 0), hankel(seq, p, 1))
 
 
-def hankel_singular_values(seq, p: int) -> np.ndarray:
-    """Singular values of S0 (Eq. 18), largest first: the numerical rank and the conditioning of the data."""
+def hankel_singular_values(seq, p: int, balanced: bool = False) -> np.ndarray:
+    """Singular values of S0 (Eq. 18), largest first: the numerical rank and the conditioning of the data.
+
+    balanced=True: of S0 balanced per mode (see `balance`), independent of the modes' units."""
+    if balanced:
+        return np.linalg.svd(_balanced_hankels(np.asarray(seq, dtype=float), p)[0], compute_uv=False)
     return np.linalg.svd(hankel(seq, p), compute_uv=False)
 
 
@@ -129,57 +143,213 @@ def _empty_triplet(m: int):
     return np.zeros((0, 0)), np.zeros((0, m)), np.zeros((m, 0))
 
 
+def balance(seq):
+    """Per-mode scales (r, c) that balance the Markov sequence: r_i seq[n, i, j] c_j.
+
+    Rescaling a mode (its coordinate and its force, a change of units) scales the rows and columns
+    of every block of S0 and S1 alike, so F = S0^-1 S1 only undergoes a similarity transform (the
+    poles stay).  The scales r_i = c_i = 1 / sqrt(max_n |seq[n, i, i]|) undo any such rescaling
+    exactly, so what is judged on the balanced S0 (its conditioning, its numerical rank, the SVD
+    truncation) does not depend on the modes' units.  A mode without a diagonal entry keeps scale 1."""
+    seq = np.asarray(seq, dtype=float)
+    m = seq.shape[-1]
+    d = np.abs(np.diagonal(seq, axis1=-2, axis2=-1)).max(axis=0) if seq.shape[0] else np.ones(m)
+    scale = np.ones(m)
+    ok = (d > 0) & np.isfinite(d)
+    scale[ok] = 1.0 / np.sqrt(d[ok])
+    return scale, scale.copy()
+
+
+@dataclass(frozen=True)
+class Conditioning:
+    """How well the data determine the model's poles (see `conditioning`).
+
+    cond_S0: 2-norm condition number of S0 balanced per mode (so independent of the modes' units);
+    precision: the data's relative precision; pole_error (N,): estimated relative error of each
+    pole, the largest |change| / |pole| over `SAMPLES` copies of the data with every entry moved by
+    + or - its precision (the corners of the box of possible data, as in `rounding.pole_spread`).
+    """
+
+    source: str
+    p: int
+    static: bool
+    method: str
+    order: int
+    cond_S0: float
+    precision: float
+    pole_error: np.ndarray
+
+    @property
+    def error(self) -> float:
+        """The largest estimated relative pole error (0 without poles)."""
+        return float(np.max(self.pole_error)) if self.pole_error.size else 0.0
+
+    @property
+    def ill_conditioned(self) -> bool:
+        """True when a pole may be off by more than ILL_CONDITIONED (1 %) for data of this precision."""
+        return not self.error <= ILL_CONDITIONED
+
+    def __str__(self) -> str:
+        what = f"p = {self.p}{' with the static condition' if self.static else ''}"
+        if self.method == "svd":
+            what += f", method='svd' at N = {self.order}"
+        verdict = "ill-conditioned" if self.ill_conditioned else "well conditioned"
+        return (f"{self.source}, {what}: cond(S0) = {self.cond_S0:.2g} (balanced per mode); with data of "
+                f"relative precision {self.precision:.1g} the least certain pole may be off by {_percent(self.error)}: "
+                f"{verdict}")
+
+    _repr_pretty_ = lambda self, printer, cycle: printer.text(str(self))  # noqa: E731
+
+
+def _percent(x: float) -> str:
+    if not np.isfinite(x):
+        return "any amount (a perturbed S0 is singular)"
+    if x < 1e-3:
+        return f"up to {x:.1g} (relative)"
+    return f"up to {100 * x:.2g} %" if x < 1 else "more than 100 % (the data do not determine it)"
+
+
+#: How many perturbed copies of the data `conditioning` realizes to estimate the pole error.
+SAMPLES = 16
+
+_REPORTED: set = set()
+
+
+def data_fingerprint(data) -> str:
+    """A digest of the numbers of an AeroData (the same numbers are the same data set)."""
+    h = hashlib.sha256()
+    for a in (data.A2, data.A1, data.A0, data.markov, data.minus_int_phi, np.array(data.precision)):
+        if a is not None:
+            h.update(np.ascontiguousarray(a, dtype=float).tobytes())
+        h.update(b"|")
+    return h.hexdigest()
+
+
+def forget_reports() -> None:
+    """Forget which data sets have had their conditioning reported (so they warn again)."""
+    _REPORTED.clear()
+
+
+def report(data, cond: Conditioning, stacklevel: int = 2) -> None:
+    """Warn (IllConditionedWarning) about an ill-conditioned build, once per data set and session.
+
+    A data set whose conditioning has been reported, by this warning or by `conditioning`, does not
+    warn again: the warning stays on without repeating itself in every cell; each model keeps its
+    own figures in `model.conditioning`."""
+    if not cond.ill_conditioned:
+        return
+    key = data_fingerprint(data)
+    if key in _REPORTED:
+        return
+    _REPORTED.add(key)
+    warnings.warn(f"{cond}. Reported once per data set; every model holds it in model.conditioning "
+                  "(see aeroworkbook.rounding.pole_spread, or method='svd')", IllConditionedWarning,
+                  stacklevel=stacklevel + 1)
+
+
+def _pole_error(seq, p: int, precision: float, realize, poles) -> np.ndarray:
+    """Relative pole changes of realize(seq') over SAMPLES corner perturbations seq' = seq (1 +- precision)."""
+    if poles.size == 0:
+        return np.zeros(0)
+    rng = np.random.default_rng(0)
+    signs = rng.choice([-1.0, 1.0], (SAMPLES, *np.shape(seq)))
+    worst = np.zeros(poles.size)
+    scale = np.maximum(np.abs(poles), np.finfo(float).tiny)
+    for sign in signs:
+        try:
+            moved = np.linalg.eigvals(realize(seq * (1 + precision * sign)))
+        except (np.linalg.LinAlgError, ValueError):
+            return np.full(poles.size, np.inf)
+        if moved.size != poles.size or not np.all(np.isfinite(moved)):
+            return np.full(poles.size, np.inf)
+        worst = np.maximum(worst, np.abs(match_poles(poles, moved) - poles) / scale)
+    return worst
+
+
+def fold_poles(z):
+    """Re + j|Im|: a conjugate pair folds onto one point, so matching has no arbitrary ties."""
+    z = np.asarray(z, dtype=complex)
+    return z.real + 1j * np.abs(z.imag)
+
+
+def match_poles(reference, poles) -> np.ndarray:
+    """poles reordered so that poles[i] is the one assigned to reference[i].
+
+    The assignment minimises the total distance between the folded poles (Re + j|Im|), so
+    that two close real poles and a complex pair near them match without arbitrary ties.
+    """
+    from scipy.optimize import linear_sum_assignment
+
+    reference = np.asarray(reference)
+    poles = np.asarray(poles)
+    if reference.shape != poles.shape:
+        raise ValueError(f"cannot match {poles.size} poles to {reference.size} reference poles")
+    cost = np.abs(fold_poles(reference)[:, None] - fold_poles(poles)[None, :])
+    rows, cols = linear_sum_assignment(cost)
+    out = np.empty_like(poles)
+    out[rows] = poles[cols]
+    return out
+
+
+def _balanced_hankels(seq, p: int):
+    r, c = balance(seq)
+    seq_b = r[None, :, None] * seq * c[None, None, :]
+    return hankel(seq_b, p, 0), hankel(seq_b, p, 1), np.tile(c, p)
+
+
+def _balanced_transition(seq, p: int) -> np.ndarray:
+    """F = S0^-1 S1 (Eq. 19), solved on the balanced matrices: F = Dc (S0b^-1 S1b) Dc^-1."""
+    S0b, S1b, cb = _balanced_hankels(seq, p)
+    return cb[:, None] * np.linalg.solve(S0b, S1b) / cb[None, :]
+
+
 def partial_realization(seq, p: int, precision: float = float(np.finfo(float).eps)):
-    """Triplet (F, G, H) of Eqs. (19)-(20) from the 2p blocks seq, and cond(S0).
+    """Triplet (F, G, H) of Eqs. (19)-(20) from the 2p blocks seq, and cond(S0) balanced per mode.
 
     F = S0^-1 S1, G = E_m^T, H = E_m S0, with E_m = [I_m, 0] (Eq. 20).  Then H F^n G = seq[n]
-    for n = 0 .. 2p-1.  Raises ValueError if S0 is singular, and warns (IllConditionedWarning,
-    with the condition number) when cond(S0) * precision > 1e-2.
+    for n = 0 .. 2p-1.  Raises ValueError if S0 is singular after balancing per mode (so not for
+    a mode in small units).  Use `conditioning` for the estimated pole error.
     """
-    seq = np.asarray(seq, dtype=float)
+    seq = _sequence(seq)
     p = check_order(p)
     m = seq.shape[1]
     if p == 0:
         return (*_empty_triplet(m), 1.0)
-    S0 = hankel(seq, p, 0)
-    sv = np.linalg.svd(S0, compute_uv=False)
+    S0b = _balanced_hankels(seq, p)[0]
+    sv = np.linalg.svd(S0b, compute_uv=False)
     cond = np.inf if sv[-1] == 0 else sv[0] / sv[-1]
     if not np.isfinite(cond) or cond > 1 / (m * p * np.finfo(float).eps):
         raise ValueError(
-            f"the Hankel matrix S0 ({m * p} x {m * p}) is singular (cond = {cond:.3g}, singular values "
-            f"{np.array2string(sv, precision=3)}): the assumption below Eq. (18) fails. "
+            f"the Hankel matrix S0 ({m * p} x {m * p}) is singular (cond = {cond:.3g} balanced per mode, "
+            f"singular values {np.array2string(sv, precision=3)}): the assumption below Eq. (18) fails. "
             "Use method='svd' to realize at the numerical rank, or lower p"
         )
-    if cond * precision > ILL_CONDITIONED:
-        warnings.warn(
-            f"S0 is ill-conditioned: cond(S0) = {cond:.3g} for p = {p}; data of relative precision "
-            f"{precision:.1g} allow a relative error in F of up to about cond x precision = {cond * precision:.2g}. "
-            "See aeroworkbook.rounding.pole_spread, or method='svd'",
-            IllConditionedWarning,
-            stacklevel=3,
-        )
-    F = transition_matrix(seq, p)
+    F = _balanced_transition(seq, p)
     G = np.eye(m * p)[:, :m]
-    H = S0[:m, :].copy()
+    H = hankel(seq, p, 0)[:m, :].copy()
     return F, G, H, cond
 
 
 def svd_realization(seq, p: int, rank: int | None = None, rtol: float | None = None):
     """Ho-Kalman realization at the numerical rank of S0: (F, G, H, singular values).
 
-    S0 = U S V^T is truncated to its r largest singular values (r = rank, or the count above
-    rtol * s_max; rtol defaults to mp * eps).  Then F = S_r^-1/2 U_r^T S1 V_r S_r^-1/2,
-    G = first m columns of S_r^1/2 V_r^T, H = first m rows of U_r S_r^1/2.  At full rank this is
-    a similarity transform of Eq. (19); below it, the Markov parameters are matched in the
-    least-squares sense that the truncation implies.
+    S0 is first balanced per mode (`balance`), so the rank decision does not depend on the modes'
+    units; the singular values returned are the balanced ones.  Then S0b = U S V^T is truncated to
+    its r largest singular values (r = rank, or the count above rtol * s_max; rtol defaults to
+    mp * eps), F = S_r^-1/2 U_r^T S1b V_r S_r^-1/2, G = first m columns of S_r^1/2 V_r^T Dc^-1,
+    H = Dr^-1 times the first m rows of U_r S_r^1/2.  At full rank this is a similarity transform
+    of Eq. (19); below it, the Markov parameters are matched in the least-squares sense that the
+    truncation implies.
     """
-    seq = np.asarray(seq, dtype=float)
+    seq = _sequence(seq)
     p = check_order(p)
     m = seq.shape[1]
     if p == 0:
         return (*_empty_triplet(m), np.zeros(0))
-    S0 = hankel(seq, p, 0)
-    S1 = hankel(seq, p, 1)
+    r_scale, c_scale = balance(seq)
+    seq_b = r_scale[None, :, None] * seq * c_scale[None, None, :]
+    S0 = hankel(seq_b, p, 0)
+    S1 = hankel(seq_b, p, 1)
     U, s, Vt = np.linalg.svd(S0)
     if rank is None:
         tol = (m * p * np.finfo(float).eps) if rtol is None else float(rtol)
@@ -187,19 +357,50 @@ def svd_realization(seq, p: int, rank: int | None = None, rtol: float | None = N
             raise ValueError(f"rtol must be a non-negative number; got {rtol!r}")
         rank = int(np.sum(s > tol * s[0])) if s[0] > 0 else 0
     else:
-        rank = check_order(rank)
+        rank = check_order(rank, "rank")
         if rank > m * p:
             raise ValueError(f"rank must be at most m p = {m * p}; got {rank}")
     if rank == 0:
         raise ValueError(f"S0 has numerical rank 0 (singular values {s}): the Markov parameters are zero")
     r = rank
+    if s[r - 1] <= 0:
+        raise ValueError(f"rank = {r} keeps a zero singular value of S0 (singular values {s}); use a lower rank")
     sq = np.sqrt(s[:r])
     Ur = U[:, :r]
     Vr = Vt[:r, :].T
     F = (Ur.T @ S1 @ Vr) / sq[:, None] / sq[None, :]
-    G = (sq[:, None] * Vt[:r, :])[:, :m]
-    H = (Ur * sq[None, :])[:m, :]
+    G = (sq[:, None] * Vt[:r, :])[:, :m] / c_scale[None, :]
+    H = (Ur * sq[None, :])[:m, :] / r_scale[:, None]
     return F, G, H, s
+
+
+def conditioning(data, p: int, static: bool = False, method: str = "hankel", rank: int | None = None,
+                 rtol: float | None = None, report_it: bool = True) -> Conditioning:
+    """The conditioning of the model of degree p from `data`: cond(S0) balanced per mode and the
+    estimated relative error of each pole for data of relative precision data.precision.
+
+    Displaying it (a notebook does) reports the data set: later builds from the same numbers do not
+    warn again (report_it=False leaves that alone).  `build_model` stores the same in
+    model.conditioning and warns, once per data set, when a pole may be off by more than 1 %.
+    """
+    p = check_order(p)
+    seq = markov_sequence(data, p, static)
+    if p == 0:
+        cond = Conditioning(data.source, 0, static, method, 0, 1.0, data.precision, np.zeros(0))
+    elif method == "svd":
+        F, _, _, s = svd_realization(seq, p, rank, rtol)
+        r = F.shape[0]
+        cond = Conditioning(data.source, p, static, method, r, float(s[0] / s[r - 1]), data.precision,
+                            _pole_error(seq, p, data.precision, lambda x: svd_realization(x, p, rank=r)[0],
+                                        np.linalg.eigvals(F)))
+    else:
+        F, _, _, c = partial_realization(seq, p)
+        cond = Conditioning(data.source, p, static, method, F.shape[0], float(c), data.precision,
+                            _pole_error(seq, p, data.precision, lambda x: _balanced_transition(x, p),
+                                        np.linalg.eigvals(F)))
+    if report_it and cond.ill_conditioned:
+        _REPORTED.add(data_fingerprint(data))
+    return cond
 
 
 def static_condition(F, G, H_shifted):
@@ -220,8 +421,12 @@ def diagonalize(F, G, H):
     free); poles are ordered by decreasing real part, and within a conjugate pair the member
     with positive imaginary part comes first.
     """
-    F = np.asarray(F, dtype=float)
+    F = _v.real_array("F", F, ndim=2)
+    G = _v.real_array("G", G, ndim=2)
+    H = _v.real_array("H", H, ndim=2)
     N = F.shape[0]
+    if F.shape != (N, N) or G.shape[0] != N or H.shape[1] != N:
+        raise ValueError(f"F must be N x N, G N x m and H m x N; got {F.shape}, {G.shape}, {H.shape}")
     if N == 0:
         return np.zeros(0, complex), np.zeros((0, np.shape(G)[1]), complex), np.zeros((np.shape(H)[0], 0), complex)
     lam, V = np.linalg.eig(F)

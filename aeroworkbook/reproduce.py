@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import csv
-import warnings
 from pathlib import Path
 
 import numpy as np
 
-from . import paper
+from . import paper, validation
+from .aerodata import AeroData
 from .model import build_model
-from .realization import IllConditionedWarning
 from .rounding import match_poles
 
 __all__ = ["table2_rows", "write_table2", "TABLE2_COLUMNS", "table2_text", "band_errors", "BANDS", "format_complex",
@@ -28,10 +27,8 @@ def table2_rows(data=None, source: str = "printed Table 1") -> list:
     data = paper.table1() if data is None else data
     rows = []
     for key, printed in paper.table2().items():
-        with warnings.catch_warnings():
-            # Every Table 1 build is ill-conditioned; the notebook explains it, the CSV records it.
-            warnings.simplefilter("ignore", IllConditionedWarning)
-            model = build_model(data, printed.p, printed.static)
+        # Every Table 1 build is ill-conditioned: warned once per data set; the notebook explains it.
+        model = build_model(data, printed.p, printed.static)
         poles = model.poles()
         matched = match_poles(poles, printed.poles())
         for i, (lam, ref) in enumerate(zip(poles, matched)):
@@ -137,6 +134,8 @@ def table2_text(rows=None) -> str:
 
 def format_complex(re, im, digits: int = 4) -> str:
     """a + bj as text with `digits` significant digits; a real number (b = 0) without the j."""
+    digits = validation.integer("digits", digits, minimum=1, maximum=17)
+    re, im = validation.number("re", re), validation.number("im", im)
     if im == 0:
         return f"{re:.{digits}g}"
     return f"{re:.{digits}g} {'+' if im > 0 else '-'} {abs(im):.{digits}g}j"
@@ -153,7 +152,10 @@ def band_errors(A_model, A_ref, k, bands=BANDS) -> dict:
     largest |A_ref| keeps the number meaningful where an element passes near zero (A_11 vanishes at
     k = 0: the bending mode has no steady force).
     """
-    k = np.asarray(k, dtype=float)
+    k = validation.real_vector("k", k)
+    A_model, A_ref = np.asarray(A_model), np.asarray(A_ref)
+    if A_model.shape != k.shape or A_ref.shape != k.shape:
+        raise ValueError(f"A_model and A_ref need one value per k ({k.size}); got {A_model.shape}, {A_ref.shape}")
     out = {}
     for name, lo, hi in bands:
         sel = (k > lo) & (k <= hi) if lo > 0 else (k <= hi)
@@ -214,12 +216,10 @@ def example_models(data) -> dict:
              ("3rd order, static condition", 1, True), ("6th order, static condition", 2, True),
              ("9th order", 3, False), ("9th order, static condition", 3, True)]
     out = {}
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", IllConditionedWarning)
-        for label, p, static in specs:
-            if p > max_order(data.n_markov, static) or (static and data.minus_int_phi is None):
-                continue
-            out[label] = build_model(data, p, static)
+    for label, p, static in specs:
+        if p > max_order(data.n_markov, static) or (static and data.minus_int_phi is None):
+            continue
+        out[label] = build_model(data, p, static)
     return out
 
 
@@ -270,7 +270,14 @@ TABLE1_COLUMNS = ("matrix", "row", "column", "ours", "printed", "relative_differ
 _TABLE1_NAMES = ["A2", "A1", "A0", "Phi(0)", "Phi'(0+)", "Phi''(0+)", "Phi'''(0+)", "-int Phi dt"]
 
 
-def _table1_matrices(data):
+def _table1_matrices(data, name="ours"):
+    """The eight matrices of Table 1; ValueError unless data are 3 x 3 with 4 Markov parameters and -int Phi."""
+    if not isinstance(data, AeroData):
+        raise ValueError(f"{name} must be an AeroData; got {validation.show(data)}")
+    if data.m != 3 or data.n_markov < 4 or data.minus_int_phi is None:
+        raise ValueError(f"{name} must hold Table 1's contents (3 modes, 4 Markov parameters, -int Phi dt); "
+                         f"got m = {data.m}, {data.n_markov} Markov parameters"
+                         f"{', no -int Phi dt' if data.minus_int_phi is None else ''}")
     return [data.A2, data.A1, data.A0, *data.markov[:4], data.minus_int_phi]
 
 
@@ -278,7 +285,7 @@ def table1_rows(ours, printed=None) -> list:
     """Table 1 entry by entry, ours beside the printed one, with the relative difference."""
     printed = paper.table1() if printed is None else printed
     rows = []
-    for name, a, b in zip(_TABLE1_NAMES, _table1_matrices(ours), _table1_matrices(printed)):
+    for name, a, b in zip(_TABLE1_NAMES, _table1_matrices(ours), _table1_matrices(printed, "printed")):
         for i in range(3):
             for j in range(3):
                 rel = float(abs(a[i, j] - b[i, j]) / abs(b[i, j]))
@@ -291,7 +298,7 @@ def table1_text(ours, printed=None) -> str:
     """Table 1 as the paper prints it (three rows per matrix), ours / printed / difference side by side."""
     printed = paper.table1() if printed is None else printed
     lines = [f"{'':12s}{'ours (lattice)':^36s}  {'printed Table 1':^36s}  {'relative difference':^24s}"]
-    for name, a, b in zip(_TABLE1_NAMES, _table1_matrices(ours), _table1_matrices(printed)):
+    for name, a, b in zip(_TABLE1_NAMES, _table1_matrices(ours), _table1_matrices(printed, "printed")):
         for i in range(3):
             lab = name if i == 0 else ""
             rel = np.abs(a[i] - b[i]) / np.abs(b[i])

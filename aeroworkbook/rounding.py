@@ -10,24 +10,21 @@ inside that cloud.
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
+from . import validation as _v
 from .aerodata import AeroData
-from .model import build_model
-from .realization import IllConditionedWarning, markov_sequence, transition_matrix
+from .realization import check_order, fold_poles, markov_sequence, match_poles, partial_realization, transition_matrix
 
 __all__ = ["half_unit", "perturb_rounding", "pole_spread", "PoleSpread", "match_poles"]
 
 
 def half_unit(x, digits: int) -> np.ndarray:
     """Half a unit in the last of `digits` significant digits of each entry of x (0 for x = 0)."""
-    x = np.asarray(x, dtype=float)
-    if digits < 1:
-        raise ValueError(f"digits must be >= 1; got {digits}")
+    x = _v.real_array("x", x)
+    digits = _v.integer("digits", digits, minimum=1, maximum=17)
     out = np.zeros_like(x)
     nz = x != 0
     exponent = np.floor(np.log10(np.abs(x[nz])))
@@ -57,29 +54,6 @@ def perturb_rounding(seq, digits: int, rng: np.random.Generator, n_samples: int,
     return seq + step * half_unit(seq, digits)
 
 
-def _fold(z):
-    """Re + j|Im|: a conjugate pair folds onto one point, so matching has no arbitrary ties."""
-    z = np.asarray(z, dtype=complex)
-    return z.real + 1j * np.abs(z.imag)
-
-
-def match_poles(reference, poles) -> np.ndarray:
-    """poles reordered so that poles[i] is the one assigned to reference[i].
-
-    The assignment minimises the total distance between the folded poles (Re + j|Im|), so
-    that two close real poles and a complex pair near them match without arbitrary ties.
-    """
-    reference = np.asarray(reference)
-    poles = np.asarray(poles)
-    if reference.shape != poles.shape:
-        raise ValueError(f"cannot match {poles.size} poles to {reference.size} reference poles")
-    cost = np.abs(_fold(reference)[:, None] - _fold(poles)[None, :])
-    rows, cols = linear_sum_assignment(cost)
-    out = np.empty_like(poles)
-    out[rows] = poles[cols]
-    return out
-
-
 @dataclass(frozen=True)
 class PoleSpread:
     """Poles of models rebuilt from rounding-perturbed data.
@@ -97,7 +71,7 @@ class PoleSpread:
 
     def box(self) -> np.ndarray:
         """(N, 4) array [min Re, max Re, min |Im|, max |Im|] of each nominal pole's cloud."""
-        s = _fold(self.samples)
+        s = fold_poles(self.samples)
         return np.stack([s.real.min(0), s.real.max(0), s.imag.min(0), s.imag.max(0)], axis=1)
 
     def relative_spread(self) -> np.ndarray:
@@ -109,7 +83,7 @@ class PoleSpread:
 
         `slack` widens each box by that fraction of |pole|, e.g. for poles printed to 4 digits.
         """
-        matched = _fold(match_poles(self.nominal, np.asarray(poles, dtype=complex)))
+        matched = fold_poles(match_poles(self.nominal, np.asarray(poles, dtype=complex)))
         b = self.box()
         pad = slack * np.abs(matched)
         return ((b[:, 0] - pad <= matched.real) & (matched.real <= b[:, 1] + pad)
@@ -122,22 +96,28 @@ def pole_spread(data: AeroData, p: int, static: bool = False, n_samples: int = 2
 
     See `perturb_rounding` for `sampling`.
     digits defaults to data.meta['significant_digits'] (5 for the printed Table 1).
-    The ill-conditioning warning of the nominal build is silenced: conditioning is the
-    subject here.  A fixed seed makes the result reproducible.
+    Conditioning is the subject here, so the nominal poles come from Eq. (19) directly (no
+    IllConditionedWarning).  A fixed seed makes the result reproducible.
     """
     if digits is None:
         digits = data.meta.get("significant_digits")
         if digits is None:
             raise ValueError("the data do not say how many digits they carry: pass digits=")
-    if n_samples < 1:
-        raise ValueError(f"n_samples must be >= 1; got {n_samples}")
+    if not isinstance(data, AeroData):
+        raise ValueError(f"data must be an AeroData; got {_v.show(data)}")
+    digits = _v.integer("digits", digits, minimum=1, maximum=17)
+    n_samples = _v.integer("n_samples", n_samples, minimum=1)
+    static = _v.flag("static", static)
+    p = check_order(p)
+    _v.check_memory(8.0 * n_samples * (2 * p + 1) * data.m**2 * 8, f"pole_spread with n_samples = {n_samples}",
+                    "use fewer samples (2000 give the cloud's extent to about a percent)")
     rng = np.random.default_rng(seed)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", IllConditionedWarning)
-        nominal = build_model(data, p, static).poles()
+    seq = markov_sequence(data, p, static)
+    nominal = np.linalg.eigvals(partial_realization(seq, p)[0]) if p else np.zeros(0, complex)
+    nominal = nominal[np.lexsort((-nominal.imag, -nominal.real))]        # the order of model.poles()
     # Only F = S0^-1 S1 sets the poles (the static condition changes H alone), so the
     # perturbed sequences of Eq. (18) go through Eq. (19) as one batch.
-    seqs = perturb_rounding(markov_sequence(data, p, static), digits, rng, n_samples, sampling)
+    seqs = perturb_rounding(seq, digits, rng, n_samples, sampling)
     poles = np.linalg.eigvals(transition_matrix(seqs, p)) if p else np.zeros((n_samples, 0), complex)
     samples = np.stack([match_poles(nominal, row) for row in poles])
     return PoleSpread(p, static, digits, sampling, nominal, samples)

@@ -14,6 +14,7 @@ from math import factorial
 import numpy as np
 from scipy import integrate, special
 
+from . import validation as _v
 from .aerodata import AeroData
 
 __all__ = ["C", "C_laplace", "wagner", "jones_wagner", "jones_C", "series_coefficients", "airfoil_A",
@@ -23,17 +24,22 @@ __all__ = ["C", "C_laplace", "wagner", "jones_wagner", "jones_C", "series_coeffi
 def C(k):
     """Theodorsen's function C(k) = H1(k) / (H1(k) + j H0(k)), Hankel functions of the second kind.
 
-    k > 0 (C(0) = 1 is returned at k = 0).  Uses exponentially scaled Hankel functions, so large k
-    is safe.
+    k > 0 (C(0) = 1 is returned at k = 0).  Uses exponentially scaled Hankel functions; above
+    k = 1e8 (where they lose accuracy and finally overflow) the asymptotic series
+    1/2 + 1/(8 jk) - 1/(16 (jk)^2) + 7/(128 (jk)^3), whose next term is below 1e-33 there.
     """
-    k = np.asarray(k, dtype=float)
-    if np.any(k < 0) or not np.all(np.isfinite(k)):
-        raise ValueError("C(k) needs finite k >= 0")
+    k = _v.real_array("k", k)
+    if np.any(k < 0):
+        raise ValueError(f"C(k) needs k >= 0; got {_v.show(k[k < 0])}")
+    big = k > 1e8
+    kk = np.where(big, 1.0, k)
     with np.errstate(invalid="ignore", divide="ignore"):
-        h1 = special.hankel2e(1, k)
-        h0 = special.hankel2e(0, k)
+        h1 = special.hankel2e(1, kk)
+        h0 = special.hankel2e(0, kk)
         out = h1 / (h1 + 1j * h0)
-    return np.where(k == 0, 1.0 + 0j, out)
+    jk = 1j * np.where(big, k, 1.0)
+    series = 0.5 + 1 / (8 * jk) - 1 / (16 * jk**2) + 7 / (128 * jk**3)
+    return np.where(k == 0, 1.0 + 0j, np.where(big, series, out))
 
 
 def C_laplace(p):
@@ -62,9 +68,9 @@ def wagner(s):
     Exact, by the real inversion integral of C(p)/p (accurate to about 1e-10; cross-checked
     against the Fourier integral of Im C(k) in the tests).  phi(0) = 1/2, phi(inf) = 1.
     """
-    s_arr = np.atleast_1d(np.asarray(s, dtype=float))
-    if np.any(s_arr < 0) or not np.all(np.isfinite(s_arr)):
-        raise ValueError("wagner(s) needs finite s >= 0")
+    s_arr = np.atleast_1d(_v.real_array("s", s))
+    if np.any(s_arr < 0):
+        raise ValueError(f"wagner(s) needs s >= 0; got {_v.show(s_arr[s_arr < 0])}")
     out = np.array([0.5 if si == 0 else _wagner_one(si) for si in s_arr])
     return out if np.ndim(s) else float(out[0])
 
@@ -92,6 +98,10 @@ def _series_fractions(n: int) -> tuple:
     return tuple(c)
 
 
+#: c_n grows like n! (c_150 ~ 1e213); beyond about 170 it no longer fits a double.
+MAX_SERIES = 150
+
+
 def series_coefficients(n: int) -> np.ndarray:
     """c_0 .. c_{n-1} of the asymptotic series C(k) ~ sum_n c_n (jk)^-n at large k.
 
@@ -99,7 +109,8 @@ def series_coefficients(n: int) -> np.ndarray:
     / (i! 8^i), divided exactly in rational arithmetic: 1/2, 1/8, -1/16, 7/128, -19/256, ...
     They are also Wagner's Taylor coefficients: phi(s) = sum_n c_n s^n / n!.
     """
-    return np.array([float(c) for c in _series_fractions(int(n))])
+    n = _v.integer("n", n, minimum=1, maximum=MAX_SERIES)
+    return np.array([float(c) for c in _series_fractions(n)])
 
 
 def _airfoil_terms(a: float):
@@ -116,7 +127,8 @@ def _airfoil_terms(a: float):
 
 def airfoil_A(k, a: float = 0.0) -> np.ndarray:
     """Exact A(k), shape (len(k), 2, 2), of a flat plate in heave (Z = 1) and pitch about x = a."""
-    k = np.atleast_1d(np.asarray(k, dtype=float))
+    k = _v.real_vector("k", k)
+    a = _v.number("a", a)
     jk = 1j * k
     c = C(k)
     out = np.empty((k.size, 2, 2), complex)
@@ -132,6 +144,8 @@ def airfoil_aero_data(a: float = 0.0, n_markov: int = 8) -> AeroData:
     A2 = coefficient of (jk)^2, A1 of jk, A0 of 1, Phi_n of (jk)^-(n+1) in A(k) (Eqs. 22-23):
     Phi_n = 4 pi (b0 c_{n+1} + b1 c_{n+2}).  -int Phi = A0 - A(0) with C(0) = 1.
     """
+    a = _v.number("a", a)
+    n_markov = _v.integer("n_markov", n_markov, minimum=1, maximum=MAX_SERIES - 2)
     c = series_coefficients(n_markov + 2)
     A2, A1, A0 = (np.zeros((2, 2)) for _ in range(3))
     markov = np.zeros((n_markov, 2, 2))
@@ -155,6 +169,7 @@ def lift_deficiency_data(n_markov: int = 8) -> AeroData:
     The nonmemory part is A0 = c_0 = 1/2 (A2 = A1 = 0), the Markov parameters are c_1, c_2, ... and
     C(0) = 1 gives -int Phi dt = -1/2: the paper's method applied to the lift deficiency function.
     """
+    n_markov = _v.integer("n_markov", n_markov, minimum=1, maximum=MAX_SERIES - 1)
     c = series_coefficients(n_markov + 1)
     z = np.zeros((1, 1))
     return AeroData(z, z, z + c[0], markov=c[1:].reshape(-1, 1, 1), minus_int_phi=z - 0.5,

@@ -10,16 +10,18 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import validation as _v
+
 __all__ = ["convolve_response", "nonmemory_force", "memory_force"]
 
 
 def _uniform(t) -> float:
-    t = np.asarray(t, dtype=float)
+    t = _v.real_array("t", t)
     if t.ndim != 1 or t.size < 2:
         raise ValueError("t must be a 1-D array of at least two times")
     dt = np.diff(t)
-    if not np.allclose(dt, dt[0], rtol=1e-9, atol=0):
-        raise ValueError("t must be uniformly spaced")
+    if dt[0] <= 0 or not np.allclose(dt, dt[0], rtol=1e-9, atol=0):
+        raise ValueError("t must be increasing and uniformly spaced")
     return float(dt[0])
 
 
@@ -31,8 +33,9 @@ def convolve_response(phi_circ, q3, dt: float) -> np.ndarray:
     motion that starts from rest.  Returns f (L, m) at t_l: f_l = dt sum_j Phi°(t_l - tau_j) q3_j,
     where t_l - tau_j = t_(l-j) is a sample point (a Riemann sum, first order in dt).
     """
-    phi_circ = np.asarray(phi_circ, dtype=float)
-    q3 = np.asarray(q3, dtype=float)
+    phi_circ = _v.real_array("phi_circ", phi_circ)
+    q3 = _v.real_array("q3", q3)
+    dt = _v.positive("dt", dt)
     if phi_circ.ndim != 3 or q3.shape != (phi_circ.shape[0], phi_circ.shape[2]):
         raise ValueError(f"phi_circ must be (L, m, m) and q3 (L, m); got {phi_circ.shape} and {q3.shape}")
     L = phi_circ.shape[0]
@@ -56,8 +59,11 @@ def memory_force(t, Phi, q) -> np.ndarray:
     t (L,) uniform from 0; Phi (L, m, m) the memory kernel at the same lags; q (L, m).
     """
     dt = _uniform(t)
-    Phi = np.asarray(Phi, dtype=float)
-    q = np.asarray(q, dtype=float)
+    t = np.asarray(t, dtype=float)
+    Phi = _v.real_array("Phi", Phi)
+    q = _v.real_array("q", q)
+    if Phi.ndim != 3 or q.ndim != 2 or Phi.shape[0] != t.size or q.shape != (t.size, Phi.shape[2]):
+        raise ValueError(f"Phi must be (len(t), m, m) and q (len(t), m); got {Phi.shape} and {q.shape}")
     out = np.zeros_like(q)
     for n in range(1, q.shape[0]):
         w = np.full(n + 1, dt)

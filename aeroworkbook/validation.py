@@ -97,9 +97,12 @@ def number(name: str, value) -> float:
 
 def positive(name: str, value) -> float:
     """A finite number > 0."""
-    v = number(name, value)
+    try:
+        v = number(name, value)
+    except ValueError:
+        raise ValueError(f"{name} must be a positive, finite number; got {show(value)}") from None
     if v <= 0:
-        raise ValueError(f"{name} must be positive; got {show(value)}")
+        raise ValueError(f"{name} must be a positive, finite number; got {show(value)}")
     return v
 
 

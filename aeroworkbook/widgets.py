@@ -7,15 +7,14 @@ widgets); `draw_state` draws it; `explorer()` puts ipywidgets on top.
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass, field
 from functools import lru_cache
 
 import numpy as np
 
-from . import paper, reproduce
+from . import paper, reproduce, validation
 from .model import FiniteStateModel, build_model
-from .realization import IllConditionedWarning, max_order
+from .realization import check_order, max_order
 
 __all__ = ["SOURCES", "ExplorerState", "explorer_state", "draw_state", "explorer", "slider"]
 
@@ -103,8 +102,14 @@ def explorer_state(source: str = "printed Table 1", p: int = 1, static: bool = F
     An impossible combination (more Markov parameters than the source holds) comes back with
     model None and a message saying why, never as an exception.
     """
+    if not isinstance(source, str):
+        raise ValueError(f"source must be one of {list(SOURCES)}; got {source!r}")
     data = source_data(source)
-    i, j = (int(e) for e in element)
+    p = check_order(p)
+    static = validation.flag("static", static)
+    if isinstance(element, str) or not np.iterable(element) or len(element) != 2:
+        raise ValueError(f"element must be a pair (i, j); got {element!r}")
+    i, j = (validation.integer("element", e) for e in element)
     if not (0 <= i < data.m and 0 <= j < data.m):
         raise ValueError(f"element must index the {data.m} x {data.m} matrix; got {element!r}")
     k = K if k is None else np.asarray(k, dtype=float)
@@ -121,14 +126,12 @@ def explorer_state(source: str = "printed Table 1", p: int = 1, static: bool = F
         state.message = (f"p = {p}{' with the static condition' if static else ''} needs {need} Markov parameters; "
                          f"the {source} holds {data.n_markov}, enough for p <= {top}.")
         return state
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", IllConditionedWarning)
-        model = build_model(data, p, static)
+    model = build_model(data, p, static)
     state.model = model
     state.poles = model.poles()
-    ill = [w for w in caught if issubclass(w.category, IllConditionedWarning)]
-    if ill:
-        state.message = f"cond(S0) = {model.cond_S0:.2g}: the poles are sensitive to the data (notebook 03)."
+    if model.conditioning is not None and model.conditioning.ill_conditioned:
+        state.message = (f"cond(S0) = {model.conditioning.cond_S0:.2g}: the poles may be off by up to "
+                         f"{model.conditioning.error:.0%} for data of this precision (notebook 03).")
     if p > 0:
         state.curves.append((model.name, model.frequency_response(k)[:, i, j]))
     return state

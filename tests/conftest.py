@@ -1,5 +1,3 @@
-import warnings
-
 import numpy as np
 import pytest
 
@@ -11,11 +9,18 @@ def table1():
     return aw.paper.table1()
 
 
+@pytest.fixture(autouse=True)
+def fresh_conditioning_reports():
+    """Each test starts with no data set reported, so a test that means the warning can expect it."""
+    aw.realization.forget_reports()
+    yield
+
+
 def quiet_build(data, p, static=False, **kw):
-    """build_model without the (expected) ill-conditioning warning of the printed Table 1."""
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", aw.IllConditionedWarning)
-        return aw.build_model(data, p, static, **kw)
+    """build_model after the conditioning of the data has been reported (as a notebook displays it):
+    for tests about something else than the ill-conditioning of the printed Table 1."""
+    aw.realization.conditioning(data, p, static)
+    return aw.build_model(data, p, static, **kw)
 
 
 def random_stable_system(rng, n, m):

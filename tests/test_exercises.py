@@ -1,6 +1,5 @@
 """Every self-check accepts the right answer, rejects wrong ones with feedback that names the slip."""
 
-import warnings
 
 import numpy as np
 import pytest
@@ -37,8 +36,7 @@ def test_p1_poles():
 
 
 def test_static_gain():
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", aw.IllConditionedWarning)
+    with pytest.warns(aw.IllConditionedWarning):
         m = aw.build_model(aw.paper.table1(), 2, static=True)
         plain = aw.build_model(aw.paper.table1(), 2)
     gain = m.H @ np.linalg.solve(m.F, m.G)

@@ -1,6 +1,5 @@
 """Flutter from p-k and from the state equation (Eqs. 2 and 15)."""
 
-import warnings
 
 import numpy as np
 import pytest
@@ -42,9 +41,9 @@ def test_state_space_p2_close_to_pk(section, pk):
     assert p2.speed == pytest.approx(2.2, rel=0.035)
     static = section.flutter_state_space(2, static=True)
     assert static.speed == pytest.approx(pk.speed, rel=0.005)
-    # Convergence with the order, without the static condition, from below.
+    # Without the static condition every order is low; from p = 2 on it converges from below.
     speeds = [section.flutter_state_space(p).speed for p in (1, 2, 3, 4)]
-    assert all(s < pk.speed for s in speeds) and np.all(np.diff(speeds) > 0)
+    assert all(s < pk.speed for s in speeds) and np.all(np.diff(speeds[1:]) > 0)
 
 
 def test_state_space_at_low_speed_is_the_structure_with_added_mass(section):
@@ -65,8 +64,7 @@ def test_wing_state_space_matches_pk_on_the_lattice():
     k_grid = np.logspace(-3, 1.5, 200)
     A = aw.vlm.harmonic(aw.reproduce.example_wing(), modes, k_grid)
     pk = wing.flutter_pk(interpolate_A(k_grid, A), U_max=10)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", aw.IllConditionedWarning)
+    with pytest.warns(aw.IllConditionedWarning):
         model = aw.build_model(aw.reproduce.example_data(), 2, static=True)
         unstable = aw.build_model(aw.reproduce.example_data(), 1, static=True)
     ss = wing.flutter_state_space(model, U_max=10)

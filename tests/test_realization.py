@@ -25,8 +25,7 @@ def test_hankel_layout_eq18():
 
 
 def test_p1_is_phi0_inverse_phi1(table1):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", aw.IllConditionedWarning)
+    with pytest.warns(aw.IllConditionedWarning):
         model = aw.build_model(table1, 1)
     np.testing.assert_allclose(model.F, np.linalg.solve(table1.markov[0], table1.markov[1]), rtol=1e-12)
     np.testing.assert_array_equal(model.G, np.eye(3))
@@ -80,7 +79,8 @@ def test_rank_loss_footnote():
 
 
 def test_ill_conditioned_warning_names_condition_number(table1):
-    with pytest.warns(aw.IllConditionedWarning, match=r"cond\(S0\) = 6\.5\de\+05"):
+    message = r"p = 2: cond\(S0\) = 1\.7e\+05 \(balanced per mode\).*off by more than 100 %"
+    with pytest.warns(aw.IllConditionedWarning, match=message):
         aw.build_model(table1, 2)
     exact = table1.replace(precision=1e-16)
     with warnings.catch_warnings():
@@ -89,8 +89,7 @@ def test_ill_conditioned_warning_names_condition_number(table1):
 
 
 def test_diagonal_normalisation(table1):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", aw.IllConditionedWarning)
+    with pytest.warns(aw.IllConditionedWarning):
         model = aw.build_model(table1, 2, static=True)
     lam, g, h = model.diagonal()
     np.testing.assert_allclose(np.linalg.norm(h, axis=0), 1.0, rtol=1e-12)
@@ -101,8 +100,7 @@ def test_diagonal_normalisation(table1):
 
 
 def test_static_condition_is_exact_at_k0(table1):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", aw.IllConditionedWarning)
+    with pytest.warns(aw.IllConditionedWarning):
         model = aw.build_model(table1, 2, static=True)
     np.testing.assert_allclose(model.frequency_response([0.0])[0], table1.steady(), atol=1e-10)
     np.testing.assert_allclose(model.steady(), table1.steady(), atol=1e-10)

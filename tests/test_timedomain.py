@@ -1,6 +1,5 @@
 """Eqs. (2), (8)-(10), (13), (16) on sampled signals and models."""
 
-import warnings
 
 import numpy as np
 import pytest
@@ -44,8 +43,7 @@ def test_convolution_of_the_t2_response_is_the_direct_response_eq8_10():
 
 def test_model_response_functions():
     data = aw.paper.table1()
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", aw.IllConditionedWarning)
+    with pytest.warns(aw.IllConditionedWarning):
         model = aw.build_model(data, 2)
     t = np.array([0.0, 0.05, 0.5, 2.0])
     W = model.weighting_pattern(t)
@@ -66,8 +64,7 @@ def test_model_response_functions():
 def test_split_into_nonmemory_and_memory_eq13():
     """For a model, nonmemory + memory convolution (13) equals the convolution of its Phi° (10)."""
     data = aw.paper.table1()
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", aw.IllConditionedWarning)
+    with pytest.warns(aw.IllConditionedWarning):
         model = aw.build_model(data, 1)
     dt = 0.01
     t = dt * np.arange(800)
@@ -84,8 +81,7 @@ def test_split_into_nonmemory_and_memory_eq13():
 
 def test_state_matrix_eq2_15():
     data = aw.paper.table1()
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", aw.IllConditionedWarning)
+    with pytest.warns(aw.IllConditionedWarning):
         model = aw.build_model(data, 1)
     k = np.array([0.1, 0.3, 0.8])
     A = aw.aeroelastic.state_matrix(model, [1.0, 2.0, 0.5], k, nu=0.0)
@@ -127,8 +123,7 @@ def test_finite_state_model_tracks_the_lattice_for_a_flap_pulse():
     Q, Qd, Qdd = (np.zeros((ts.size, 3)) for _ in range(3))
     Q[:, 2], Qd[:, 2], Qdd[:, 2] = (smooth_pulse(ts, d, 8.0) for d in range(3))
     errs = {}
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", aw.IllConditionedWarning)
+    with pytest.warns(aw.IllConditionedWarning):
         for p in (0, 1, 2):
             m = aw.build_model(data, p, static=(p == 2))
             fm = aw.simulate(m, ts, Q, Qd, Qdd)[1::2]

@@ -45,7 +45,7 @@ def test_mismatched_shapes(table1):
 def test_non_finite(table1, bad):
     mk = np.array(table1.markov)
     mk[2, 1, 0] = bad
-    with pytest.raises(ValueError, match=r"markov\[2\].*non-finite entry .* at \(1, 0\)"):
+    with pytest.raises(ValueError, match=r"markov has a non-finite entry .* at \(2, 1, 0\)"):
         table1.replace(markov=mk)
     a0 = np.array(table1.A0)
     a0[0, 0] = bad

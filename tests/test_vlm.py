@@ -1,6 +1,5 @@
 """The vortex lattice method of the Appendix, validated in 2-D and 3-D."""
 
-import warnings
 
 import numpy as np
 import pytest
@@ -157,8 +156,7 @@ def test_models_from_our_data(nc, ns):
     gives stable models on every grid.
     """
     data = vlm.aero_data(vlm.RectangularWing(2.0, 6.0, nc, ns), aw.modes.paper_modes(), n_markov=6)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", aw.IllConditionedWarning)
+    with pytest.warns(aw.IllConditionedWarning):
         assert aw.build_model(data, 1).is_stable()
         assert not aw.build_model(data, 1, static=True).is_stable()
         assert aw.build_model(data, 2, static=True).is_stable()

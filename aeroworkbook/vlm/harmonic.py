@@ -6,7 +6,10 @@ import hashlib
 
 import numpy as np
 
-from .lattice import Airfoil
+from .. import validation as _v
+from ..aerodata import K_MAX
+from ..modes import check_modes
+from .lattice import Airfoil, check_lattice
 from .solver import Operators
 
 __all__ = ["harmonic", "DEFAULT_WAKE_LENGTH"]
@@ -19,18 +22,28 @@ DEFAULT_WAKE_LENGTH = {"3d": 120.0, "2d": 400.0}
 
 
 def wake_rows(lattice, wake_length: float | None) -> int:
+    check_lattice(lattice)
     if wake_length is None:
         wake_length = DEFAULT_WAKE_LENGTH["2d" if isinstance(lattice, Airfoil) else "3d"]
-    if not (np.isfinite(wake_length) and wake_length > 0):
-        raise ValueError(f"wake_length must be a positive number of semichords; got {wake_length!r}")
-    return max(1, int(np.ceil(wake_length / lattice.dx)))
+    wake_length = _v.positive("wake_length", wake_length)
+    rows = wake_length / lattice.dx
+    _v.check_memory(8.0 * rows * lattice.ns * (lattice.ns + 4), f"a harmonic wake of {wake_length:g} semichords "
+                    f"({rows:.3g} rows)", "use a shorter wake_length (the default is 120 in 3-D, 400 in 2-D)")
+    return max(1, int(np.ceil(rows)))
+
+
+def _frequencies(k) -> np.ndarray:
+    k = _v.real_vector("k (reduced frequencies)", k)
+    if np.any(k < 0) or np.any(k > K_MAX):
+        raise ValueError(f"k (reduced frequencies) must be finite and >= 0 (at most {K_MAX:g}); got {_v.show(k)}")
+    return k
 
 
 def harmonic_from_operators(ops: Operators, k) -> np.ndarray:
     """A(k) from prepared operators; see `harmonic`."""
-    k = np.atleast_1d(np.asarray(k, dtype=float))
-    if k.ndim != 1 or not np.all(np.isfinite(k)) or np.any(k < 0):
-        raise ValueError(f"reduced frequencies must be finite and >= 0; got {k}")
+    k = _frequencies(k)
+    _v.check_memory(16.0 * k.size * (ops.rows + 2) * ops.C.shape[1] * ops.lattice.ns,
+                    f"the harmonic solution at {k.size} frequencies", "ask for fewer frequencies at once")
     dt = ops.lattice.dx
     e, p1, p0 = ops._e, ops._p1, ops._p0
     ns = ops.lattice.ns
@@ -68,9 +81,9 @@ def harmonic(lattice, modes, k, wake_length: float | None = None, ops: Operators
         return harmonic_from_operators(ops, k)
     from .cache import cached, mode_fingerprint
 
-    modes = list(modes)
+    modes = check_modes(modes)
     rows = wake_rows(lattice, wake_length)
-    k = np.atleast_1d(np.asarray(k, dtype=float))
+    k = _frequencies(k)
 
     def compute():
         return {"A": harmonic_from_operators(Operators(lattice, modes, rows), k)}

@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import validation as _v
+
 __all__ = ["RectangularWing", "Airfoil", "segment_w", "semi_infinite_w"]
 
 _4PI = 4.0 * np.pi
@@ -102,7 +104,7 @@ class RectangularWing(_Lattice):
         self.semispan = _positive("semispan", semispan)
         self.nc = _count("nc", nc)
         self.ns = _count("ns", ns)
-        self.wall = bool(wall)
+        self.wall = _v.flag("wall", wall)
         self.dx = self.chord / self.nc
         self.dy = self.semispan / self.ns
         self.y_edges = self.dy * np.arange(self.ns + 1)
@@ -200,19 +202,22 @@ class Airfoil(_Lattice):
         return (-1.0 / (2 * np.pi * xp))[:, None, None]
 
 
+#: More elements than this on one side of a lattice is beyond any memory (the wing matrix is N^2).
+MAX_ELEMENTS_PER_SIDE = 100_000
+
+
 def _positive(name, value) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a positive number; got {value!r}") from None
-    if not (np.isfinite(v) and v > 0):
-        raise ValueError(f"{name} must be a positive, finite number; got {value!r}")
-    return v
+    return _v.positive(name, value)
 
 
 def _count(name, value) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+    if isinstance(value, (float, np.floating)):
         raise ValueError(f"{name} must be a whole number of elements >= 1; got {value!r}")
-    if value < 1:
-        raise ValueError(f"{name} must be >= 1; got {value}")
-    return int(value)
+    return _v.integer(name, value, minimum=1, maximum=MAX_ELEMENTS_PER_SIDE)
+
+
+def check_lattice(lattice):
+    """lattice must be a RectangularWing or an Airfoil (ValueError otherwise)."""
+    if not isinstance(lattice, _Lattice):
+        raise ValueError(f"lattice must be an aeroworkbook.vlm.RectangularWing or Airfoil; got {_v.show(lattice)}")
+    return lattice

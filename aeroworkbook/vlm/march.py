@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import validation as _v
+from ..modes import check_modes
+from .lattice import check_lattice
 from .solver import Operators
 
 __all__ = ["time_response", "indicial_response", "motion_response", "ring_history", "response_to_downwash"]
@@ -45,7 +48,7 @@ def time_response(lattice, modes, steps: int = 40, ops: Operators | None = None)
     Cost: one O(N^3) factorisation plus O(steps^2 ns^2 m) for the march.
     """
     steps = _steps(steps)
-    ops = ops if ops is not None else Operators(lattice, modes, max(steps - 1, 1))
+    ops = _operators(lattice, modes, steps, ops)
     dt = lattice.dx
     tl = dt * np.arange(1, steps + 1)
     w_proj = ops.YZ[None] * tl[:, None, None] + ops.YZx[None] * (tl**2 / 2)[:, None, None]
@@ -54,9 +57,25 @@ def time_response(lattice, modes, steps: int = 40, ops: Operators | None = None)
 
 
 def _steps(steps) -> int:
-    if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
+    if isinstance(steps, (float, np.floating)):
         raise ValueError(f"steps must be a whole number >= 1; got {steps!r}")
-    return int(steps)
+    return _v.integer("steps", steps, minimum=1)
+
+
+def _operators(lattice, modes, steps: int, ops) -> Operators:
+    """ops if they were prepared for this lattice and these modes with enough wake rows, else new ones."""
+    check_lattice(lattice)
+    modes = check_modes(modes)
+    if ops is None:
+        return Operators(lattice, modes, max(steps - 1, 1))
+    if not isinstance(ops, Operators):
+        raise ValueError(f"ops must be the Operators of this lattice and modes; got {_v.show(ops)}")
+    if ops.lattice.key != lattice.key:
+        raise ValueError(f"ops were prepared for {ops.lattice!r}, not for {lattice!r}")
+    if [mo.name for mo in ops.modes] != [mo.name for mo in modes]:
+        raise ValueError(f"ops were prepared for the modes {[mo.name for mo in ops.modes]}, "
+                         f"not for {[mo.name for mo in modes]}")
+    return ops
 
 
 def indicial_response(lattice, modes, steps: int = 40, ops: Operators | None = None):
@@ -67,7 +86,7 @@ def indicial_response(lattice, modes, steps: int = 40, ops: Operators | None = N
     the first step.  Returns (t, f) with f (steps, m, m).
     """
     steps = _steps(steps)
-    ops = ops if ops is not None else Operators(lattice, modes, max(steps - 1, 1))
+    ops = _operators(lattice, modes, steps, ops)
     dt = lattice.dx
     w_proj = np.broadcast_to(ops.YZx, (steps, *ops.YZx.shape)).copy()
     return dt * np.arange(1, steps + 1) - dt / 2, response_to_downwash(ops, w_proj)
@@ -79,12 +98,13 @@ def motion_response(lattice, modes, q, qdot, ops: Operators | None = None):
     The downwash is sum_j (dZ_j/dx q_j + Z_j q_j') (Eq. 6) at the collocation points; the forces
     come back at t = (l - 1/2) dt, shape (steps, m).  Starts from rest (empty wake).
     """
-    q = np.atleast_2d(np.asarray(q, dtype=float))
-    qdot = np.atleast_2d(np.asarray(qdot, dtype=float))
+    modes = check_modes(modes)
+    q = np.atleast_2d(_v.real_array("q", q))
+    qdot = np.atleast_2d(_v.real_array("qdot", qdot))
     steps = q.shape[0]
-    if qdot.shape != q.shape or q.shape[1] != len(list(modes)):
-        raise ValueError(f"q and qdot must both be (steps, {len(list(modes))}); got {q.shape} and {qdot.shape}")
-    ops = ops if ops is not None else Operators(lattice, modes, max(steps - 1, 1))
+    if qdot.shape != q.shape or q.shape[1] != len(modes) or q.ndim != 2:
+        raise ValueError(f"q and qdot must both be (steps, {len(modes)}); got {q.shape} and {qdot.shape}")
+    ops = _operators(lattice, modes, steps, ops)
     w_proj = (np.einsum("pj,lj->lp", ops.YZx, q) + np.einsum("pj,lj->lp", ops.YZ, qdot))[:, :, None]
     dt = lattice.dx
     return dt * np.arange(1, steps + 1) - dt / 2, response_to_downwash(ops, w_proj)[:, :, 0]
@@ -98,7 +118,10 @@ def ring_history(lattice, mode, steps: int = 20):
     from scipy.linalg import lu_solve
 
     steps = _steps(steps)
-    ops = Operators(lattice, [mode], max(steps - 1, 1))
+    check_lattice(lattice)
+    _v.check_memory(8.0 * steps * (lattice.n + steps * lattice.ns), f"ring_history with {steps} steps",
+                    "ask for fewer steps")
+    ops = Operators(lattice, check_modes([mode]), max(steps - 1, 1))
     nc, ns = lattice.nc, lattice.ns
     dt = lattice.dx
     gam = np.zeros((steps, nc, ns))

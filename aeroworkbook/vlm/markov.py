@@ -47,9 +47,12 @@ def derivatives_at_zero(t, y, n_derivs: int, windows=WINDOWS):
     over the admissible fits and half their range.  ValueError if fewer than two fits have the
     samples they need (a grid too coarse for the window) or if n_derivs is too large for them.
     """
-    t = np.asarray(t, dtype=float)
-    y = np.asarray(y, dtype=float)
-    if t.ndim != 1 or y.shape[0] != t.size:
+    from .. import validation as _v
+
+    t = _v.real_array("t", t)
+    y = _v.real_array("y", y)
+    n_derivs = _v.integer("n_derivs", n_derivs, minimum=1, maximum=40)
+    if t.ndim != 1 or y.ndim < 1 or y.shape[0] != t.size:
         raise ValueError(f"t must be 1-D and y must have one row per sample; got {t.shape} and {y.shape}")
     flat = y.reshape(t.size, -1)
     estimates = []
@@ -81,6 +84,13 @@ def derivatives_at_zero(t, y, n_derivs: int, windows=WINDOWS):
 
 def richardson(coarse, fine, ratio: float = 2.0, order: int = 1):
     """Extrapolate to dt -> 0 two estimates with an O(dt^order) error, dt_coarse = ratio dt_fine."""
+    from .. import validation as _v
+
+    ratio = _v.positive("ratio", ratio)
+    order = _v.positive("order", order)
+    if ratio == 1:
+        raise ValueError("ratio must differ from 1 (the two estimates come from different time steps)")
+    coarse, fine = _v.real_array("coarse", coarse), _v.real_array("fine", fine)
     factor = ratio**order
     return (factor * np.asarray(fine) - np.asarray(coarse)) / (factor - 1.0)
 
@@ -96,16 +106,30 @@ def aero_data(lattice, modes, n_markov: int = 4, max_error: float = 0.1, windows
     in `meta['relative_error']`; `precision` is the largest of them for the Markov parameters.
     Cost: one factorisation, a march of about 4 / dx steps, 6 polynomial fits.
     """
+    from .. import validation as _v
     from ..aerodata import AeroData
+    from ..modes import check_modes
     from .cache import cached, mode_fingerprint
+    from .lattice import check_lattice
     from .march import time_response
     from .solver import Operators
     from .steady import steady_from_operators
 
-    modes = list(modes)
+    check_lattice(lattice)
+    modes = check_modes(modes)
     if isinstance(n_markov, bool) or not isinstance(n_markov, (int, np.integer)) or n_markov < 1:
         raise ValueError(f"n_markov must be a whole number >= 1; got {n_markov!r}")
+    if isinstance(max_error, (bool, np.bool_)) or not isinstance(max_error, (int, float, np.integer, np.floating)) \
+            or not max_error > 0:
+        raise ValueError(f"max_error must be a positive number (inf accepts any error); got {_v.show(max_error)}")
+    if isinstance(windows, (str, bytes)) or windows is None or not np.iterable(windows) or not len(windows):
+        raise ValueError(f"windows must be a non-empty sequence of fit windows T > 0; got {_v.show(windows)}")
+    windows = tuple(_v.positive("windows", T) for T in windows)
     steps = int(np.ceil(max(windows) / lattice.dx)) + 1
+    # the march holds the trailing-edge history and the wake projections of every step
+    _v.check_memory(8.0 * steps * lattice.ns * ((lattice.ns + 2 * len(modes)) + 2 * len(modes)),
+                    f"aero_data with windows up to T = {max(windows):g} ({steps} time steps on {lattice!r})",
+                    "use windows of a few semichords (the default is (2, 3, 4))")
 
     def compute():
         ops = Operators(lattice, modes, rows=steps - 1)

@@ -17,7 +17,9 @@ from __future__ import annotations
 import numpy as np
 from scipy.linalg import lu_factor, lu_solve
 
-from ..modes import Mode
+from .. import validation as _v
+from ..modes import check_modes
+from .lattice import check_lattice
 
 __all__ = ["Operators"]
 
@@ -30,17 +32,20 @@ class Operators:
     """
 
     def __init__(self, lattice, modes, rows: int):
-        modes = list(modes)
-        if not modes or not all(isinstance(mo, Mode) for mo in modes):
-            raise ValueError(f"modes must be a non-empty list of aeroworkbook.modes.Mode; got {modes!r}")
-        rows = int(rows)
-        if rows < 1:
-            raise ValueError(f"the wake needs at least one row; got {rows}")
-        self.lattice = lat = lattice
+        lat = check_lattice(lattice)
+        modes = check_modes(modes)
+        rows = _v.integer("rows (wake rows)", rows, minimum=1)
+        nc, ns, m = lat.nc, lat.ns, len(modes)
+        N = nc * ns
+        # the wing matrix, its LU factors and the (nc, nc, ns, ns) temporary; the ring table; the wake
+        # projections C_r: everything held at once, in float64.
+        n_bytes = 8.0 * (3 * N * N + (2 * nc + rows) * ns * ns + rows * (ns + 2 * m) * ns + 4 * N * (ns + 2 * m))
+        _v.check_memory(n_bytes, f"the lattice operators of {lat!r} with {rows} wake rows",
+                        "use fewer elements (nc, ns), fewer time steps or a shorter wake")
+        self.lattice = lattice
         self.modes = modes
-        self.m = m = len(modes)
+        self.m = m
         self.rows = rows
-        nc, ns, N = lat.nc, lat.ns, lat.n
 
         # One table of ring influences for every chordwise offset that occurs.
         self.d_min, d_max = -(nc + rows - 1), nc - 1
