@@ -16,8 +16,13 @@ dependencies:
   - nbclient==0.11.0
   - nbval==0.11.0
   - pytest==9.2.0
+  - hypothesis==6.170.15
   - ruff==0.17.7
   - voila==0.5.13
   - playwright==1.66.0
   - pip:
+    - sphinx==9.0.4
+    - myst-nb==1.4.0
+    - sphinx-book-theme==1.4.0
+    - sphinx-mathjax-offline==0.0.2
     - -e .

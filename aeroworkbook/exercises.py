@@ -271,7 +271,7 @@ def check_lift_slope_2d(answer) -> Feedback:
 
 
 def check_best_low_k_model(answer, rows, element: str = "A_12") -> Feedback:
-    """The stable model with the smallest k <= 0.1 error for `element`, from `reproduce.error_table` rows."""
+    """The stable model with the smallest k <= 0.1 error for `element`, from `example.error_table` rows."""
     if (missing := _missing(answer)) is not None:
         return missing
     cands = [r for r in rows if r["element"] == element and r["stable"]]
@@ -339,6 +339,9 @@ def check_theodorsen_p1_static_pole(answer) -> Feedback:
 
 def check_typical_section_nu(mu: float, answer) -> Feedback:
     """nu of Eq. (2) for a typical section of mass ratio mu = m / (pi rho b^2)."""
+    from .validation import positive
+
+    mu = positive("mu", mu)
     expected = 1.0 / (2 * np.pi * mu)
     return _number_feedback(
         answer, expected, f"nu = 1 / (2 pi mu) = {expected:.5f}: the force scale rho V^2 b^2 / 2 over m V^2.",

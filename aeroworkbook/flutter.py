@@ -139,6 +139,13 @@ class TypicalSection(ModalSystem):
         three-quarter chord), so S0 is singular, the paper's footnote case: the SVD realization
         keeps its numerical rank, p augmented states in all.
         """
+        from .realization import check_order
+        from .theodorsen import MAX_SERIES
+
+        p = check_order(p)
+        if p > (MAX_SERIES - 2) // 2:
+            raise ValueError(f"p must be at most {(MAX_SERIES - 2) // 2} (the exact series of C(k) holds "
+                             f"{MAX_SERIES} terms); got {p}")
         return build_model(airfoil_aero_data(self.a, max(2 * p, 1)), p, static, method="svd")
 
     def flutter_state_space(self, p: int = 2, static: bool = False, U_max: float = 6.0,

@@ -352,8 +352,8 @@ def svd_realization(seq, p: int, rank: int | None = None, rtol: float | None = N
     S1 = hankel(seq_b, p, 1)
     U, s, Vt = np.linalg.svd(S0)
     if rank is None:
-        tol = (m * p * np.finfo(float).eps) if rtol is None else float(rtol)
-        if not (np.isfinite(tol) and tol >= 0):
+        tol = (m * p * np.finfo(float).eps) if rtol is None else _v.number("rtol", rtol)
+        if tol < 0:
             raise ValueError(f"rtol must be a non-negative number; got {rtol!r}")
         rank = int(np.sum(s > tol * s[0])) if s[0] > 0 else 0
     else:

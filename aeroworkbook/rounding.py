@@ -18,7 +18,7 @@ from . import validation as _v
 from .aerodata import AeroData
 from .realization import check_order, fold_poles, markov_sequence, match_poles, partial_realization, transition_matrix
 
-__all__ = ["half_unit", "perturb_rounding", "pole_spread", "PoleSpread", "match_poles"]
+__all__ = ["half_unit", "printed_digits", "perturb_rounding", "pole_spread", "PoleSpread", "match_poles"]
 
 
 def half_unit(x, digits: int) -> np.ndarray:
@@ -34,8 +34,14 @@ def half_unit(x, digits: int) -> np.ndarray:
 
 SAMPLINGS = ("vertices", "uniform")
 
+#: More samples than this do not change the cloud's extent, and take minutes (each is matched).
+MAX_SAMPLES = 200_000
 
-SAMPLINGS = ("vertices", "uniform")
+
+def printed_digits(precision: float) -> int | None:
+    """d if precision = 0.5 10^(1 - d) (half a unit in the d-th significant digit), else None."""
+    d = 1.0 - np.log10(2.0 * float(precision))
+    return int(round(d)) if d >= 1 and abs(d - round(d)) < 1e-9 else None
 
 
 def perturb_rounding(seq, digits: int, rng: np.random.Generator, n_samples: int,
@@ -95,18 +101,20 @@ def pole_spread(data: AeroData, p: int, static: bool = False, n_samples: int = 2
     """Rebuild the model of degree p from n_samples rounding-perturbed copies of data.
 
     See `perturb_rounding` for `sampling`.
-    digits defaults to data.meta['significant_digits'] (5 for the printed Table 1).
+    digits defaults to the number of significant digits that data.precision stands for, when it is
+    half a unit in a decimal digit (precision 5e-5: 5 digits, the printed Table 1).
     Conditioning is the subject here, so the nominal poles come from Eq. (19) directly (no
     IllConditionedWarning).  A fixed seed makes the result reproducible.
     """
-    if digits is None:
-        digits = data.meta.get("significant_digits")
-        if digits is None:
-            raise ValueError("the data do not say how many digits they carry: pass digits=")
     if not isinstance(data, AeroData):
         raise ValueError(f"data must be an AeroData; got {_v.show(data)}")
+    if digits is None:
+        digits = printed_digits(data.precision)
+        if digits is None:
+            raise ValueError(f"the data's precision {data.precision:.3g} is not half a unit in a printed digit, "
+                             "so it does not say how many digits they carry: pass digits=")
     digits = _v.integer("digits", digits, minimum=1, maximum=17)
-    n_samples = _v.integer("n_samples", n_samples, minimum=1)
+    n_samples = _v.integer("n_samples", n_samples, minimum=1, maximum=MAX_SAMPLES)
     static = _v.flag("static", static)
     p = check_order(p)
     _v.check_memory(8.0 * n_samples * (2 * p + 1) * data.m**2 * 8, f"pole_spread with n_samples = {n_samples}",

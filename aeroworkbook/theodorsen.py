@@ -26,20 +26,24 @@ def C(k):
 
     k > 0 (C(0) = 1 is returned at k = 0).  Uses exponentially scaled Hankel functions; above
     k = 1e8 (where they lose accuracy and finally overflow) the asymptotic series
-    1/2 + 1/(8 jk) - 1/(16 (jk)^2) + 7/(128 (jk)^3), whose next term is below 1e-33 there.
+    1/2 + 1/(8 jk) - 1/(16 (jk)^2) + 7/(128 (jk)^3), whose next term is below 1e-33 there, and below
+    k = 1e-12 the small-k expansion 1 - pi k / 2 + j k (ln(k / 2) + gamma), good to O(k^2 ln^2 k).
     """
     k = _v.real_array("k", k)
     if np.any(k < 0):
         raise ValueError(f"C(k) needs k >= 0; got {_v.show(k[k < 0])}")
     big = k > 1e8
-    kk = np.where(big, 1.0, k)
+    small = k < 1e-12
+    kk = np.where(big | small, 1.0, k)
     with np.errstate(invalid="ignore", divide="ignore"):
         h1 = special.hankel2e(1, kk)
         h0 = special.hankel2e(0, kk)
         out = h1 / (h1 + 1j * h0)
-    jk = 1j * np.where(big, k, 1.0)
-    series = 0.5 + 1 / (8 * jk) - 1 / (16 * jk**2) + 7 / (128 * jk**3)
-    return np.where(k == 0, 1.0 + 0j, np.where(big, series, out))
+    u = -1j / np.where(big, k, 1.0)                        # 1 / (jk), no overflow for any finite k
+    series = 0.5 + u / 8 - u**2 / 16 + 7 * u**3 / 128
+    ks = np.where(small & (k > 0), k, 1.0)
+    low = 1 - np.pi * ks / 2 + 1j * ks * (np.log(ks / 2) + np.euler_gamma)
+    return np.where(k == 0, 1.0 + 0j, np.where(big, series, np.where(small, low, out)))
 
 
 def C_laplace(p):

@@ -19,11 +19,11 @@ import os
 
 import numpy as np
 
-__all__ = ["MEMORY_LIMIT_GIB", "memory_limit_gib", "check_memory", "integer", "flag", "number",
-           "positive", "real_array", "real_vector", "show"]
+__all__ = ["MEMORY_LIMIT_GIB", "memory_limit_gib", "check_memory", "WORK_LIMIT_FLOPS", "check_work", "integer",
+           "flag", "number", "positive", "real_array", "real_vector", "show"]
 
 #: Default limit, in GiB, on the arrays one call may allocate (see the module docstring).
-MEMORY_LIMIT_GIB = 4.0
+MEMORY_LIMIT_GIB = 2.0
 
 
 def show(value, limit: int = 60) -> str:
@@ -55,6 +55,17 @@ def check_memory(n_bytes: float, what: str, advice: str) -> None:
         raise ValueError(
             f"{what} would need about {n_bytes / 2**30:.3g} GiB, above the limit of {limit:g} GiB: {advice} "
             "(or raise the limit with AEROWORKBOOK_MEMORY_LIMIT_GIB)")
+
+
+#: Floating-point operations one call may take (about ten minutes on a laptop core) before it is refused.
+WORK_LIMIT_FLOPS = 1e12
+
+
+def check_work(flops: float, what: str, advice: str) -> None:
+    """ValueError if `what` would take more than WORK_LIMIT_FLOPS operations: a refusal, never a hang."""
+    if flops > WORK_LIMIT_FLOPS:
+        raise ValueError(f"{what} would take about {flops:.2g} floating-point operations (hours at this size): "
+                         f"{advice}")
 
 
 def integer(name: str, value, minimum: int | None = None, maximum: int | None = None) -> int:

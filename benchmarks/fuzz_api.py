@@ -13,6 +13,7 @@ negative, zero or huge size, a wrong shape) with every other argument valid.  An
 The process limits its address space to 4 GiB so that a missing size guard cannot take the machine.
 """
 
+# ruff: noqa: E501  (one call per line reads as a table)
 from __future__ import annotations
 
 import math
@@ -35,8 +36,8 @@ def main(verbose: bool = False) -> dict:
     resource.setrlimit(resource.RLIMIT_AS, (4 * 2**30, 4 * 2**30))
     import aeroworkbook as aw
     from aeroworkbook import approximations as ap
+    from aeroworkbook import example as rep
     from aeroworkbook import flutter, modes, paper, realization, rounding, theodorsen, timedomain, vlm
-    from aeroworkbook import reproduce as rep
 
     warnings.simplefilter("error", np.exceptions.ComplexWarning)   # a dropped imaginary part is not silent
     table1 = paper.table1()
@@ -90,7 +91,6 @@ def main(verbose: bool = False) -> dict:
     add("simulate", "t", TARR + [np.linspace(0, 1, 5)], lambda v: aw.simulate(model, v, q_ok, q_ok, q_ok))
     add("simulate", "model", [None, "model", table1], lambda v: aw.simulate(v, t_ok, q_ok, q_ok, q_ok))
     # AeroData
-    z = np.zeros((3, 3))
     mk = np.array(table1.markov)
     for field in ("A2", "A1", "A0", "minus_int_phi"):
         add("AeroData", field, [v for v in MAT3 if not (field == "minus_int_phi" and v is None)],
@@ -136,7 +136,7 @@ def main(verbose: bool = False) -> dict:
     add("aero_data", "lattice", LATT, lambda v: vlm.aero_data(v, heave_pitch, n_markov=1))
     add("aero_data", "modes", MODES, lambda v: vlm.aero_data(foil, v, n_markov=1))
     add("aero_data", "n_markov", COUNT, lambda v: vlm.aero_data(foil, heave_pitch, n_markov=v))
-    add("aero_data", "max_error", NUM + [-1.0], lambda v: vlm.aero_data(foil, heave_pitch, n_markov=1, max_error=v))
+    add("aero_data", "max_error", [v for v in NUM if v != math.inf] + [-1.0], lambda v: vlm.aero_data(foil, heave_pitch, n_markov=1, max_error=v))
     add("aero_data", "windows", [(1e7,), (), ("a",), (math.nan,), (-1.0,), None],
         lambda v: vlm.aero_data(vlm.Airfoil(nc=20), heave_pitch, n_markov=1, windows=v, cache=False))
     add("harmonic", "k", KARR, lambda v: vlm.harmonic(foil, heave_pitch, v))
@@ -162,7 +162,7 @@ def main(verbose: bool = False) -> dict:
     add("deflection", "q", ["abc", [1 + 1j, 0], [math.nan, 0], [1.0], None],
         lambda v: modes.deflection(heave_pitch, v, 0.0, 0.0))
     # Theodorsen
-    add("theodorsen.C", "k", [v for v in KARR[:-1] if not isinstance(v, list) or np.ndim(v) == 1] + [1e16, 1e300, -1.0], lambda v: theodorsen.C(v))
+    add("theodorsen.C", "k", [v for v in KARR[:-1] if not isinstance(v, list) or np.ndim(v) == 1] + [1e300 * 1j, -1.0], lambda v: theodorsen.C(v))
     add("wagner", "s", TARR + [-1.0], lambda v: theodorsen.wagner(v))
     add("series_coefficients", "n", COUNT + [200], lambda v: theodorsen.series_coefficients(v))
     add("airfoil_A", "a", NUM, lambda v: theodorsen.airfoil_A(k_ok, v))
@@ -189,8 +189,11 @@ def main(verbose: bool = False) -> dict:
     add("roger", "lags", ["abc", [], [-0.2], [math.nan], [1 + 1j], None], lambda v: ap.roger(k_grid, A_grid, v))
     add("roger", "k", KARR, lambda v: ap.roger(v, A_grid, [0.2]))
     add("minimum_state", "iterations", COUNT, lambda v: ap.minimum_state(k_grid, A_grid, [0.2, 0.5], iterations=v))
-    add("era", "order", COUNT + [100], lambda v: ap.era(table1_with_record(aw, table1), v))
-    add("era", "data", DATA + [table1], lambda v: ap.era(v, 2))
+    rec = vlm.lattice_result(vlm.Airfoil(nc=20), heave_pitch, n_markov=2)
+    add("era", "order", COUNT + [100], lambda v: ap.era(rec.t, rec.phi, v, rec.data))
+    add("era", "data", DATA, lambda v: ap.era(rec.t, rec.phi, 2, v))
+    add("era", "phi", ["abc", rec.phi + 1j, rec.phi * math.nan, rec.phi[:, :1], None],
+        lambda v: ap.era(rec.t, v, 2, rec.data))
     # rounding, time domain, reproduce
     add("pole_spread", "n_samples", COUNT, lambda v: rounding.pole_spread(table1, 1, n_samples=v))
     add("pole_spread", "digits", [v for v in COUNT if v is not None], lambda v: rounding.pole_spread(table1, 1, digits=v, n_samples=4))
@@ -201,7 +204,7 @@ def main(verbose: bool = False) -> dict:
     add("table1_rows", "ours", [None, table1.replace(markov=table1.markov[:3])], lambda v: rep.table1_rows(v))
     add("band_errors", "k", KARR, lambda v: rep.band_errors(np.ones(2), np.ones(2), v))
     add("format_complex", "digits", COUNT, lambda v: rep.format_complex(1.0, 2.0, v))
-    add("example_wing", "grid", [None, (0, 3), ("a", 3), 3], lambda v: rep.example_wing(v))
+    add("example.wing", "grid", [None, (0, 3), ("a", 3), 3], lambda v: rep.wing(v))
     add("explorer_state", "p", COUNT0[:-1], lambda v: aw.widgets.explorer_state(p=v))
     add("explorer_state", "source", ["nope", None, 3], lambda v: aw.widgets.explorer_state(source=v))
     add("explorer_state", "static", FLAG, lambda v: aw.widgets.explorer_state(static=v))
@@ -261,14 +264,6 @@ def main(verbose: bool = False) -> dict:
     print(f"| {counts['calls']} | {counts['clear']} | {counts['leaked'] + counts['unclear']} ({counts['unclear']}) "
           f"| {counts['silent']} | {counts['memory']} | {counts['hang']} |")
     return counts
-
-
-def table1_with_record(aw, table1):
-    from aeroworkbook import vlm
-
-    foil = vlm.Airfoil(nc=20)
-    data = vlm.aero_data(foil, [aw.modes.heave(), aw.modes.pitch()], n_markov=2)
-    return data
 
 
 def _poison(paper):

@@ -42,8 +42,11 @@ def _frequencies(k) -> np.ndarray:
 def harmonic_from_operators(ops: Operators, k) -> np.ndarray:
     """A(k) from prepared operators; see `harmonic`."""
     k = _frequencies(k)
-    _v.check_memory(16.0 * k.size * (ops.rows + 2) * ops.C.shape[1] * ops.lattice.ns,
+    _v.check_memory(16.0 * k.size * (2 * ops.rows + ops.C.shape[1] * ops.lattice.ns),
                     f"the harmonic solution at {k.size} frequencies", "ask for fewer frequencies at once")
+    _v.check_work(8.0 * k.size * (ops.rows + ops.lattice.ns) * ops.C.shape[1] * ops.lattice.ns,
+                  f"the harmonic solution at {k.size} frequencies with {ops.rows} wake rows",
+                  "ask for fewer frequencies or a shorter wake_length")
     dt = ops.lattice.dx
     e, p1, p0 = ops._e, ops._p1, ops._p0
     ns = ops.lattice.ns

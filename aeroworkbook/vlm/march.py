@@ -66,6 +66,9 @@ def _operators(lattice, modes, steps: int, ops) -> Operators:
     """ops if they were prepared for this lattice and these modes with enough wake rows, else new ones."""
     check_lattice(lattice)
     modes = check_modes(modes)
+    m, ns = len(modes), lattice.ns
+    _v.check_work(float(steps) ** 2 * (ns + 2 * m) * ns * m, f"a march of {steps} time steps on {lattice!r}",
+                  "ask for fewer steps (the Markov parameters need about 4 / dx)")
     if ops is None:
         return Operators(lattice, modes, max(steps - 1, 1))
     if not isinstance(ops, Operators):

@@ -39,9 +39,14 @@ class Operators:
         N = nc * ns
         # the wing matrix, its LU factors and the (nc, nc, ns, ns) temporary; the ring table; the wake
         # projections C_r: everything held at once, in float64.
-        n_bytes = 8.0 * (3 * N * N + (2 * nc + rows) * ns * ns + rows * (ns + 2 * m) * ns + 4 * N * (ns + 2 * m))
+        # (the ring table is evaluated with about 20 temporaries of its size, two sides with the wall)
+        n_bytes = 8.0 * (3 * N * N + 20 * (2 * nc + rows) * ns * ns + rows * (ns + 2 * m) * ns
+                         + 4 * N * (ns + 2 * m))
         _v.check_memory(n_bytes, f"the lattice operators of {lat!r} with {rows} wake rows",
                         "use fewer elements (nc, ns), fewer time steps or a shorter wake")
+        _v.check_work(N**3 / 3 + float(rows) * nc * ns * ns * (ns + 2 * m) + 200.0 * (2 * nc + rows) * ns * ns,
+                      f"the lattice operators of {lat!r} with {rows} wake rows",
+                      "use fewer elements (nc, ns), fewer time steps or a shorter wake")
         self.lattice = lattice
         self.modes = modes
         self.m = m
