@@ -48,7 +48,10 @@ def wing(grid=GRID):
     if isinstance(grid, str) or not np.iterable(grid) or len(grid) != 2:
         raise ValueError(f"grid must be a pair (nc, ns) of element counts; got {grid!r}")
     nc, ns = grid
-    return RectangularWing(chord=2.0, semispan=6.0, nc=nc, ns=ns, wall=True)
+    try:
+        return RectangularWing(chord=2.0, semispan=6.0, nc=nc, ns=ns, wall=True)
+    except ValueError as exc:
+        raise ValueError(f"grid {grid!r}: {exc}") from None
 
 
 def modes() -> list:
