@@ -10,6 +10,7 @@ dependencies:
   - scipy==1.17.1
   - matplotlib==3.11.2
   - ipywidgets==8.1.9
+  - ipympl==0.10.0
   - jupyterlab==4.6.7
   - ipykernel==7.4.0
   - nbconvert==7.18.0
@@ -20,6 +21,7 @@ dependencies:
   - ruff==0.17.7
   - voila==0.5.13
   - playwright==1.66.0
+  - control==0.10.2
   - pip:
     - sphinx==9.0.4
     - myst-nb==1.4.0

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Set up the workbook's environment (a virtual environment in .venv with the pinned
 # requirements) and run one of:
-#   bash workbook.sh lab       open JupyterLab on the start page, notebooks/00-start.ipynb
+#   bash workbook.sh lab       open JupyterLab on your working copy of the notebooks, work/ (git ignores it;
+#                              made from notebooks/ once; 'lab --fresh' remakes it, the old one kept in work.previous/)
+#   bash workbook.sh app       the explorer as a web app (Voila), app/explorer.ipynb
 #   bash workbook.sh test      run every test: ruff, the unit tests and strict nbval on the notebooks
 #   bash workbook.sh execute   re-execute every notebook in place (after a change that moves a number)
+#   bash workbook.sh student DIR   write the student edition to DIR: the notebooks without their solution cells
 #   bash workbook.sh book      build the HTML book from the executed notebooks into build/book/html
 #   bash workbook.sh setup     only create or update the environment
 # The environment is (re)installed only when requirements.txt or pyproject.toml change.
@@ -63,9 +66,20 @@ case "$cmd" in
         setup ;;
     lab)
         setup
+        # Reading and running the notebooks changes them (outputs, widget state): do it in a copy.
+        if [ "${1:-}" = "--fresh" ]; then
+            shift
+            if [ -d work ]; then rm -rf work.previous; mv work work.previous; fi
+        fi
+        [ -d work ] || cp -r notebooks work
         extra=()
         [ "$(id -u)" = 0 ] && extra+=(--allow-root)   # JupyterLab refuses root without it (containers)
-        exec "$VENV/bin/jupyter" lab notebooks/00-start.ipynb "${extra[@]}" "$@" ;;
+        exec "$VENV/bin/jupyter" lab --ServerApp.root_dir=work --LabApp.default_url=/lab/tree/00-start.ipynb \
+            "${extra[@]}" "$@" ;;
+    app)
+        setup
+        # voila.json (read from this directory) ends the kernel of a closed page within a minute.
+        exec "$VENV/bin/voila" app/explorer.ipynb "$@" ;;
     test)
         setup
         "$VENV/bin/ruff" check .
@@ -77,11 +91,20 @@ case "$cmd" in
         MPLBACKEND=module://matplotlib_inline.backend_inline \
             "$VENV/bin/jupyter" nbconvert --to notebook --execute --inplace \
             --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.kernel_name=python3 "${notebooks[@]}" "$@" ;;
+    student)
+        [ $# -eq 1 ] || die "usage: bash workbook.sh student DIR (the folder for the student edition)"
+        setup
+        mkdir -p "$1"
+        # nbconvert's own tag-based removal: every cell tagged 'solution' goes; the rest, outputs included, stays.
+        "$VENV/bin/jupyter" nbconvert --to notebook --log-level=WARN \
+            --TagRemovePreprocessor.enabled=True --TagRemovePreprocessor.remove_cell_tags=solution \
+            --output-dir "$1" notebooks/[0-9][0-9]-*.ipynb
+        echo "workbook.sh: the student edition is in $1 (run it with the package installed: pip install $(pwd))" >&2 ;;
     book)
         setup
         exec "$PY" book/build.py "$@" ;;
     *)
-        sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
+        sed -n '2,/^# AEROWORKBOOK_VENV/p' "$0" | sed 's/^# \{0,1\}//'
         [ -z "$cmd" ] || die "unknown command '$cmd'"
         exit 2 ;;
 esac

@@ -45,13 +45,16 @@ def wing(grid=GRID):
     """The paper's AR = 6 wing (chord 2, semispan 6, wall at the root) on an nc x ns lattice."""
     from .vlm import RectangularWing
 
-    if isinstance(grid, str) or not np.iterable(grid) or len(grid) != 2:
-        raise ValueError(f"grid must be a pair (nc, ns) of element counts; got {grid!r}")
-    nc, ns = grid
-    try:
-        return RectangularWing(chord=2.0, semispan=6.0, nc=nc, ns=ns, wall=True)
-    except ValueError as exc:
-        raise ValueError(f"grid {grid!r}: {exc}") from None
+    nc, ns = _grid(grid)
+    return RectangularWing(chord=2.0, semispan=6.0, nc=nc, ns=ns, wall=True)
+
+
+def _grid(grid) -> tuple:
+    from . import validation
+
+    if isinstance(grid, (str, bytes)) or not hasattr(grid, "__len__") or len(grid) != 2:
+        raise ValueError(f"grid must be a pair (nc, ns) of element counts; got {grid!r:.60}")
+    return tuple(validation.integer(name, n, minimum=1) for name, n in zip(("grid[0] (nc)", "grid[1] (ns)"), grid))
 
 
 def modes() -> list:
@@ -124,6 +127,8 @@ MODEL_SPECS = (("0th order", 0, False), ("3rd order", 1, False), ("6th order", 2
 def models(data) -> dict:
     """The models of the paper's example from `data`: 0th order, the four of Table 2 and, where the
     data hold six Markov parameters, the ninth-order pair (p = 3).  {label: FiniteStateModel}."""
+    if not isinstance(data, AeroData):
+        raise ValueError(f"data must be an AeroData; got {type(data).__name__}")
     out = {}
     for label, p, static in MODEL_SPECS:
         if p > max_order(data.n_markov, static) or (static and data.minus_int_phi is None):
@@ -278,15 +283,18 @@ TABLE1_COLUMNS = ("matrix", "row", "column", "ours", "printed", "relative_differ
 TABLE1_NAMES = ("A2", "A1", "A0", "Phi(0)", "Phi'(0+)", "Phi''(0+)", "Phi'''(0+)", "-int Phi dt")
 
 
-def _table1_matrices(data, name="ours"):
-    """The eight matrices of Table 1; ValueError unless data are 3 x 3 with 4 Markov parameters and -int Phi."""
-    if not isinstance(data, AeroData):
-        raise ValueError(f"{name} must be an AeroData; got {validation.show(data)}")
-    if data.m != 3 or data.n_markov < 4 or data.minus_int_phi is None:
-        raise ValueError(f"{name} must hold Table 1's contents (3 modes, 4 Markov parameters, -int Phi dt); "
-                         f"got m = {data.m}, {data.n_markov} Markov parameters"
-                         f"{', no -int Phi dt' if data.minus_int_phi is None else ''}")
+def _table1_matrices(data):
+    if not isinstance(data, AeroData) or data.m != 3 or data.n_markov < 4 or data.minus_int_phi is None:
+        raise ValueError("Table 1 needs AeroData of the three modes with at least four Markov parameters and "
+                         f"-int Phi dt; got {_describe(data)}")
     return [data.A2, data.A1, data.A0, *data.markov[:4], data.minus_int_phi]
+
+
+def _describe(data) -> str:
+    if not isinstance(data, AeroData):
+        return type(data).__name__
+    return (f"m = {data.m}, {data.n_markov} Markov parameters, "
+            f"{'with' if data.minus_int_phi is not None else 'without'} -int Phi dt")
 
 
 def table1_rows(ours, printed=None) -> list:

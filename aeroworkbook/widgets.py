@@ -1,57 +1,147 @@
 """The interactive explorer: the order p, the static condition, the data source and the matrix element,
-with the pole map, the Bode plot against the vortex method and the table of poles.
+with the pole map, the Bode plot against the source's own reference and the table of poles.
 
 `explorer_state` is a plain function that computes everything the widgets show (tested without any
-widgets); `draw_state` draws it; `explorer()` puts ipywidgets on top.
+widgets); `ExplorerFigure` draws it once and then moves its artists in place; `explorer()` puts
+ipywidgets and two live ipympl canvases on top.
+
+The data sources are a registry, `SOURCES`: a new source is one `DataSource` entry with its data and
+its own reference (`register`).  A source whose reference comes from another computation (the printed
+Table 1 against our lattice) names that reference's data too, and the explorer draws the same model
+built from it, so the gap between the two model curves reads as what it is: a difference in the data.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import lru_cache
 
 import numpy as np
 
-from . import example, paper, validation
+from . import example, paper
+from .aerodata import AeroData
 from .model import FiniteStateModel, build_model
-from .realization import check_order, max_order
+from .realization import max_order, required_markov
 
-__all__ = ["SOURCES", "ExplorerState", "explorer_state", "draw_state", "explorer", "slider"]
-
-#: Data sources: the printed Table 1, or our lattice on a grid (nc x ns on the semispan).
-SOURCES = {
-    "printed Table 1": None,
-    "our lattice, 10 x 15": (10, 15),
-    "our lattice, 20 x 30 (default)": (20, 30),
-    "our lattice, 40 x 30": (40, 30),
-}
-#: The reference ("vortex method") always comes from a lattice: for the printed Table 1, the default grid.
-REFERENCE_GRID = example.GRID
-K = example.FIGURE_K
+__all__ = ["DataSource", "Reference", "SOURCES", "register", "source_data", "source_reference", "DEFAULT_SOURCE",
+           "ExplorerState", "explorer_state", "Frame", "explorer_frame", "ExplorerFigure", "draw_state", "explorer",
+           "slider", "FLUTTER_SYSTEMS", "FlutterState", "flutter_state", "FlutterFigure", "draw_flutter_state",
+           "flutter_explorer"]
 
 
-@lru_cache(maxsize=8)
-def source_data(source: str):
-    """The AeroData of a source (cached in memory; the lattice's also on disk)."""
-    if source not in SOURCES:
-        raise ValueError(f"unknown data source {source!r}; choose one of {list(SOURCES)}")
-    grid = SOURCES[source]
-    if grid is None:
-        return paper.table1()
-    # Up to six Markov parameters, as many as the grid's time response supports (error <= 10 %).
-    result = example.lattice(grid, n_markov=6, max_error=np.inf)
+@dataclass(frozen=True)
+class Reference:
+    """The curve a source's models are drawn against: A(k) (len(k), m, m) at reduced frequencies k.
+
+    data: the AeroData of the same computation as the reference, when it is not the source's own
+    data (None when the source and its reference come from one computation).
+    """
+
+    label: str
+    k: np.ndarray
+    A: np.ndarray
+    data: AeroData | None = None
+
+
+@dataclass(frozen=True)
+class DataSource:
+    """One entry of the explorer's registry.
+
+    name: the dropdown's label; phrase: how a sentence names it ("the printed Table 1");
+    data: a function returning its AeroData; reference: a function returning its `Reference`;
+    method: the realization `build_model` uses ("svd" for data whose S0 is singular, as in 2-D).
+    """
+
+    name: str
+    phrase: str
+    data: Callable[[], AeroData]
+    reference: Callable[[], Reference]
+    method: str = "hankel"
+
+
+#: The registry, in the dropdown's order.
+SOURCES: dict[str, DataSource] = {}
+_data_cache: dict = {}
+_reference_cache: dict = {}
+_frame_cache: dict = {}
+
+
+def register(source: DataSource) -> DataSource:
+    """Add (or replace) a data source of the explorer."""
+    if not isinstance(source, DataSource):
+        raise TypeError(f"register needs a DataSource; got {type(source).__name__}")
+    SOURCES[source.name] = source
+    _data_cache.pop(source.name, None)
+    _reference_cache.pop(source.name, None)
+    _frame_cache.clear()
+    return source
+
+
+def _check_source(name: str) -> DataSource:
+    if name not in SOURCES:
+        raise ValueError(f"unknown data source {name!r}; choose one of {list(SOURCES)}")
+    return SOURCES[name]
+
+
+def source_data(name: str) -> AeroData:
+    """The AeroData of a registered source (kept in memory; the lattice's also on disk)."""
+    source = _check_source(name)
+    if name not in _data_cache:
+        _data_cache[name] = source.data()
+    return _data_cache[name]
+
+
+def source_reference(name: str) -> Reference:
+    """The `Reference` of a registered source (kept in memory)."""
+    source = _check_source(name)
+    if name not in _reference_cache:
+        _reference_cache[name] = source.reference()
+    return _reference_cache[name]
+
+
+def _lattice_reference(grid, label: str, with_data: bool = False) -> Reference:
+    """The vortex method (the lattice's harmonic solution) on `grid` at the figures' reference points."""
+    return Reference(label, example.REFERENCE_K, example.reference(grid), _lattice_data(grid) if with_data else None)
+
+
+def _lattice_data(grid) -> AeroData:
+    """The example's data on `grid` with as many Markov parameters as its time response supports
+    (estimated error <= 10 %, the producer's count)."""
+    result = example.lattice(grid, max_error=np.inf)
     return result.truncated(result.supported_markov(0.1))
 
 
-@lru_cache(maxsize=8)
-def reference(grid):
-    """(k, A_ref): the lattice's harmonic solution on `grid` at the explorer's reference frequencies."""
-    return example.REFERENCE_K, example.reference(grid)
+def _lattice_source(grid, default: bool = False) -> DataSource:
+    nc, ns = grid
+    return DataSource(
+        name=f"our lattice, {nc} x {ns}" + (" (default)" if default else ""),
+        phrase=f"our lattice on the {nc} x {ns} grid",
+        data=lambda: _lattice_data(grid),
+        reference=lambda: _lattice_reference(grid, f"vortex method ({nc} x {ns})"))
+
+
+DEFAULT_SOURCE = "our lattice, {} x {} (default)".format(*example.GRID)
+_REF = example.GRID
+register(_lattice_source(example.GRID, default=True))
+for _grid in example.GRIDS:
+    if _grid != example.GRID:
+        register(_lattice_source(_grid))
+# The paper prints no vortex-method numbers, only Figs. 2-6: Table 1 is drawn against our lattice's
+# reference, with the same model from our lattice's data beside it.
+register(DataSource(
+    name="printed Table 1", phrase="the printed Table 1", data=paper.table1,
+    reference=lambda: _lattice_reference(_REF, f"vortex method (our lattice {_REF[0]} x {_REF[1]}, not the paper's)",
+                                         with_data=True)))
 
 
 @dataclass
 class ExplorerState:
-    """What the explorer shows for one setting of its controls."""
+    """What the explorer shows for one setting of its controls.
+
+    curves: (label, values) of the 0th-order curve, the model and, for a source drawn against another
+    computation's reference, the same model from that reference's data (its label says so).
+    """
 
     source: str
     p: int
@@ -61,20 +151,36 @@ class ExplorerState:
     model: FiniteStateModel | None
     message: str
     k: np.ndarray
-    curves: list = field(default_factory=list)       # (label, values) of the model and the 0th order
+    curves: list = field(default_factory=list)
     reference: tuple | None = None                   # (label, k_ref, values)
     poles: np.ndarray = field(default_factory=lambda: np.zeros(0, complex))
+    mismatch: str | None = None                       # label of the data-mismatch curve, if drawn
 
     @property
     def stable(self) -> bool | None:
         return None if self.model is None else self.model.is_stable()
+
+    @property
+    def summary(self) -> str:
+        """One sentence on the model, then the notes."""
+        if self.model is None:
+            return f"Not available. {self.message}"
+        if self.model.order == 0:
+            head = "The 0th-order (nonmemory) model has no augmented states and no poles."
+        else:
+            order = self.model.name.split(",")[0].replace(" order", "-order")
+            verdict = "stable" if self.stable else "UNSTABLE: a pole lies in the right half plane"
+            head = (f"The {order} model{' with the static condition' if self.static else ''} "
+                    f"(N = {self.model.order} augmented states) is {verdict}.")
+        return f"{head} {self.message}".strip()
 
     def pole_table(self) -> list:
         """Rows (number, real part, imaginary part, stable) of the poles, as text."""
         return [(i + 1, f"{z.real:.4f}", f"{z.imag:.4f}", "yes" if z.real < 0 else "NO")
                 for i, z in enumerate(self.poles)]
 
-    def pole_table_html(self) -> str:
+    def poles_html(self) -> str:
+        """The table of poles as HTML (a sentence instead where no model is available)."""
         if self.model is None:
             return f"<p class='aw-message'><b>Not available.</b> {self.message}</p>"
         cell = "style='padding: 0 14px; text-align: right'"
@@ -82,119 +188,791 @@ class ExplorerState:
                 f"<th {cell}>stable</th></tr></thead><tbody>")
         body = "".join(f"<tr><td {cell}>{n}</td><td {cell}>{re}</td><td {cell}>{im}</td><td {cell}>{st}</td></tr>"
                        for n, re, im, st in self.pole_table())
-        verdict = "stable" if self.stable else "UNSTABLE: a pole in the right half plane"
-        summary = f"<p><b>{self.model.name}</b> (N = {self.model.order}): {verdict}. {self.message}</p>"
-        return summary + head + body + "</tbody></table>"
+        return head + body + "</tbody></table>"
+
+    def pole_table_html(self) -> str:
+        """The summary sentence and the table of poles."""
+        if self.model is None:
+            return self.poles_html()
+        return f"<p>{self.summary}</p>" + self.poles_html()
 
 
-def explorer_state(source: str = "printed Table 1", p: int = 1, static: bool = False, element=(0, 0),
+def _build(data: AeroData, p: int, static: bool, method: str = "hankel"):
+    """The model, and whether it is ill-conditioned for the data's precision (`model.conditioning`)."""
+    model = build_model(data, p, static, method=method)
+    return model, bool(model.conditioning is not None and model.conditioning.ill_conditioned)
+
+
+def _available(data: AeroData, p: int, static: bool) -> bool:
+    if static and data.minus_int_phi is None:
+        return False
+    return data.n_markov >= required_markov(p, static)
+
+
+def _percent(x: float) -> str:
+    return f"{x:.0%}" if x >= 0.1 else f"{x:.1%}" if x >= 0.001 else "< 0.1 %"
+
+
+def explorer_state(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, element=(0, 0),
                    k=None) -> ExplorerState:
     """Build the model for the controls and collect what the explorer draws.
 
     An impossible combination (more Markov parameters than the source holds) comes back with
     model None and a message saying why, never as an exception.
     """
-    if not isinstance(source, str):
-        raise ValueError(f"source must be one of {list(SOURCES)}; got {source!r}")
+    spec = _check_source(source)
     data = source_data(source)
-    p = check_order(p)
-    static = validation.flag("static", static)
-    if isinstance(element, str) or not np.iterable(element) or len(element) != 2:
-        raise ValueError(f"element must be a pair (i, j); got {element!r}")
-    i, j = (validation.integer("element", e) for e in element)
+    ref = source_reference(source)
+    try:
+        i, j = (int(e) for e in element)
+    except (TypeError, ValueError):
+        raise ValueError(f"element must be a pair (i, j) of mode indices; got {element!r}") from None
     if not (0 <= i < data.m and 0 <= j < data.m):
         raise ValueError(f"element must index the {data.m} x {data.m} matrix; got {element!r}")
-    k = K if k is None else np.asarray(k, dtype=float)
-    k_ref, A_ref = reference(SOURCES[source] or REFERENCE_GRID)
-    grid_text = f" (our lattice, {REFERENCE_GRID[0]} x {REFERENCE_GRID[1]})"
-    ref_label = "vortex method" + ("" if SOURCES[source] else grid_text)
-    zeroth = build_model(data, 0)
-    state = ExplorerState(source, int(p), bool(static), (i, j), data.mode_names, None, "", k,
-                          curves=[("0th order", zeroth.frequency_response(k)[:, i, j])],
-                          reference=(ref_label, k_ref, A_ref[:, i, j]))
-    top = max_order(data.n_markov, static)
-    if p > top:
-        need = 2 * p - 1 if static else 2 * p
-        state.message = (f"p = {p}{' with the static condition' if static else ''} needs {need} Markov parameters; "
-                         f"the {source} holds {data.n_markov}, enough for p <= {top}.")
-        return state
-    model = build_model(data, p, static)
-    state.model = model
-    state.poles = model.poles()
-    if model.conditioning is not None and model.conditioning.ill_conditioned:
-        state.message = (f"cond(S0) = {model.conditioning.cond_S0:.2g}: the poles may be off by up to "
-                         f"{model.conditioning.error:.0%} for data of this precision (notebook 03).")
-    if p > 0:
-        state.curves.append((model.name, model.frequency_response(k)[:, i, j]))
+    k = example.FIGURE_K if k is None else np.asarray(k, dtype=float)
+    p, static = int(p), bool(static)
+    state = ExplorerState(source, p, static, (i, j), data.mode_names, None, "", k,
+                          curves=[("0th order", build_model(data, 0).frequency_response(k)[:, i, j])],
+                          reference=(ref.label, ref.k, ref.A[:, i, j]))
+    notes, model, ill = [], None, False
+    if not _available(data, p, static):
+        need = required_markov(p, static)
+        cond = " with the static condition" if static else ""
+        if static and data.minus_int_phi is None:
+            notes.append(f"The static condition needs -int Phi dt, which {spec.phrase} does not give.")
+        else:
+            notes.append(f"p = {p}{cond} needs {need} Markov parameters, but {spec.phrase} holds {data.n_markov}: "
+                         f"choose p <= {max_order(data.n_markov, static)}.")
+    else:
+        try:
+            model, ill = _build(data, p, static, spec.method)
+        except ValueError as exc:          # e.g. a singular Hankel matrix: said, not raised
+            notes.append(f"The realization fails: {str(exc).rstrip('.')}.")
+    if model is not None:
+        state.model, state.poles = model, model.poles()
+        if p > 0:
+            state.curves.append((model.name, model.frequency_response(k)[:, i, j]))
+        if ill:
+            notes.append(f"cond(S0) = {model.cond_S0:.2g}, so the poles are sensitive to the data (notebook 03).")
+        if ref.data is None:
+            A_ref = model.frequency_response(ref.k)[:, i, j]
+            err = example.band_errors(A_ref, ref.A[:, i, j], ref.k)
+            notes.append("Against its reference this model is off by " + ", ".join(
+                f"{_percent(e)} at {band}" for band, e in err.items()) + ".")
+    if ref.data is not None:
+        # The same model from the reference's own data: the gap to it is data, not model error.
+        both = state.model is not None and _available(ref.data, p, static)
+        q, s = (p, static) if both else (0, False)
+        twin, _ = _build(ref.data, q, s)
+        state.mismatch = f"{'same model' if q else '0th order'}, from the reference's data"
+        state.curves.append((state.mismatch, twin.frequency_response(k)[:, i, j]))
+        ours = state.model if both else build_model(data, 0)
+        gap = example.band_errors(ours.frequency_response(ref.k)[:, i, j], twin.frequency_response(ref.k)[:, i, j],
+                                    ref.k)
+        notes.append(f"The reference comes from another computation than {spec.phrase}: the gap between the "
+                     f"{'0th-order' if q == 0 else 'two model'} curves is a difference in the data "
+                     f"(up to {_percent(gap[example.BANDS[0][0]])} at {example.BANDS[0][0]} in this element), "
+                     "not model error.")
+    state.message = " ".join(notes)
     return state
+
+
+@dataclass(frozen=True)
+class Frame:
+    """Axis limits that hold every model of one source and element, so that the axes stay put
+    while p and the static condition change (and a live figure only redraws its curves)."""
+
+    re: tuple
+    im: tuple
+    amplitude: tuple
+    phase: tuple
+    db: bool
+
+
+def _amplitude(v, db: bool):
+    return 20 * np.log10(np.abs(v)) if db else np.abs(v)
+
+
+def _phase(v):
+    return np.degrees(np.unwrap(np.angle(v)))
+
+
+def _span(values, around=None, pad: float = 0.06) -> tuple:
+    lo, hi = float(np.min(values)), float(np.max(values))
+    if around is not None:     # no wild curve (an unstable model's) may squash the reference
+        a_lo, a_hi = float(np.min(around)), float(np.max(around))
+        reach = 0.6 * max(a_hi - a_lo, 1e-9)
+        lo, hi = max(lo, a_lo - reach), min(hi, a_hi + reach)
+    d = max(hi - lo, 1e-9)
+    return lo - pad * d, hi + pad * d
+
+
+def explorer_frame(source: str, element) -> Frame:
+    """The axis limits for `source` and `element` over every model the source supports."""
+    key = (source, tuple(int(e) for e in element), id(source_data(source)))
+    if key in _frame_cache:
+        return _frame_cache[key]
+    data, ref = source_data(source), source_reference(source)
+    i, j = key[1]
+    k = example.FIGURE_K
+    db = (i, j) == (0, 0)
+    datasets = [data] + ([ref.data] if ref.data is not None else [])
+    curves, poles = [build_model(data, 0).frequency_response(k)[:, i, j]], [np.zeros(0)]
+    for d in datasets:
+        for p in range(1, max_order(d.n_markov, True) + 1):
+            for static in (False, True):
+                if _available(d, p, static):
+                    try:
+                        model, _ = _build(d, p, static, SOURCES[source].method if d is data else "hankel")
+                    except ValueError:
+                        continue
+                    curves.append(model.frequency_response(k)[:, i, j])
+                    if d is data:
+                        poles.append(model.poles())
+    lam = np.concatenate(poles)
+    re_min = min(-0.5, 1.1 * np.min(lam.real, initial=0))
+    re_max = max(0.45 * abs(re_min), 1.3 * np.max(lam.real, initial=0))
+    im_max = max(0.3, 1.3 * np.max(np.abs(lam.imag), initial=0))
+    r = ref.A[:, i, j]
+    # The reference and the 0th-order curve always in view; a wild model curve may leave it.
+    keep_a = np.concatenate([_amplitude(r, db), _amplitude(curves[0], db)])
+    keep_p = np.concatenate([_phase(r), _phase(curves[0])])
+    frame = Frame((re_min, re_max), (-im_max, im_max),
+                  _span(np.concatenate([_amplitude(c, db) for c in curves] + [keep_a]), keep_a),
+                  _span(np.concatenate([_phase(c) for c in curves] + [keep_p]), keep_p), db)
+    _frame_cache[key] = frame
+    return frame
+
+
+class ExplorerFigure:
+    """The explorer's two panels, drawn once; `update(state)` moves the artists in place.
+
+    poles_ax: the pole map; bode_axes: (amplitude, phase).  They may live on one figure
+    (`draw_state`) or on two (the live explorer, so that narrow screens can stack them).  The axes
+    are fixed for a source and element (`explorer_frame`); with `animated=True` the curves that
+    depend on p and the static condition are drawn over a saved background (blitting), so that
+    moving a slider redraws only them.
+    """
+
+    def __init__(self, poles_ax, bode_axes, animated: bool = False):
+        self.ax_poles, (self.ax_amp, self.ax_phase) = poles_ax, bode_axes
+        self.animated = animated
+        self.frame_key = None
+        ax = self.ax_poles
+        ax.axvspan(0, 1e6, color="#c0392b", alpha=0.08, lw=0, label="right half plane (unstable)")
+        ax.axvline(0, color="0.3", lw=0.8)
+        dyn = dict(animated=animated)
+        (self.poles,) = ax.plot([], [], "x", ms=8, mew=1.6, color="C0", label="poles of the model", zorder=3, **dyn)
+        (self.rings,) = ax.plot([], [], "o", mfc="none", mec="#c0392b", ms=16, mew=1.2, zorder=2,
+                                label="unstable pole", **dyn)
+        self.empty = ax.text(0.5, 0.5, "", ha="center", va="center", transform=ax.transAxes, **dyn)
+        ax.set_xlabel("Re $\\lambda$")
+        ax.set_ylabel("Im $\\lambda$")
+        ax.set_title("poles in the s plane")
+        ax.legend(loc="upper left", fontsize=8)
+        styles = {"0th order": ("C5", ":", False), "model": ("C0", "-", animated), "mismatch": ("0.55", "--", animated)}
+        self.lines = {}
+        for slot, (color, ls, anim) in styles.items():
+            self.lines[slot] = (self.ax_amp.semilogx([], [], ls, color=color, animated=anim)[0],
+                                self.ax_phase.semilogx([], [], ls, color=color, animated=anim)[0])
+        self.ref_points = (self.ax_amp.semilogx([], [], "o", mfc="none", color="k", ms=4)[0],
+                           self.ax_phase.semilogx([], [], "o", mfc="none", color="k", ms=4)[0])
+        self.ax_phase.set_ylabel("phase [deg]")
+        self.ax_phase.set_xlabel("reduced frequency $k = \\omega b / V$")
+        self.ax_amp.tick_params(labelbottom=False)
+        self.dynamic = [self.poles, self.rings, self.empty, *self.lines["model"], *self.lines["mismatch"]]
+
+    def update(self, state: ExplorerState) -> bool:
+        """Move the artists to `state`; True if the axes changed too (a full redraw is due)."""
+        full = (state.source, state.element) != self.frame_key
+        if full:
+            self._set_frame(state)
+        lam = state.poles
+        self.poles.set_data(lam.real, lam.imag)
+        bad = lam[lam.real >= 0]
+        self.rings.set_data(bad.real, bad.imag)
+        self.empty.set_text("" if lam.size else
+                            "no augmented states" if state.model is not None else "not available")
+        db = self.frame.db
+        slots = {"model": None, "mismatch": None}
+        for label, values in state.curves:
+            if label != "0th order":
+                slots["mismatch" if label == state.mismatch else "model"] = values
+        for slot, values in slots.items():
+            for line, f in zip(self.lines[slot], (lambda v: _amplitude(v, db), _phase)):
+                line.set_visible(values is not None)
+                if values is not None:
+                    line.set_data(state.k, f(values))
+        return full
+
+    def _set_frame(self, state: ExplorerState) -> None:
+        """The parts that stay while p and the static condition change: limits, titles, legend."""
+        self.frame_key = (state.source, state.element)
+        self.frame = frame = explorer_frame(state.source, state.element)
+        self.ax_poles.set_xlim(*frame.re)
+        self.ax_poles.set_ylim(*frame.im)
+        zeroth = dict(state.curves)["0th order"]
+        for line, values in zip(self.lines["0th order"], (_amplitude(zeroth, frame.db), _phase(zeroth))):
+            line.set_data(state.k, values)
+        label, k_ref, values = state.reference
+        self.ref_points[0].set_data(k_ref, _amplitude(values, frame.db))
+        self.ref_points[1].set_data(k_ref, _phase(values))
+        self.ax_amp.set_xlim(state.k[0], state.k[-1])
+        self.ax_amp.set_ylim(*frame.amplitude)
+        self.ax_phase.set_ylim(*frame.phase)
+        self.ax_amp.set_ylabel("amplitude ratio [dB]" if frame.db else "amplitude ratio")
+        i, j = state.element
+        names = state.mode_names
+        self.ax_amp.set_title(f"$A_{{{i + 1}{j + 1}}}$: {names[i]} due to {names[j]}")
+        labels = [(self.lines["0th order"][0], "0th order"), (self.lines["model"][0], "finite-state model")]
+        if state.mismatch:
+            labels.append((self.lines["mismatch"][0], "same model, from the reference's data"))
+        labels.append((self.ref_points[0], label))
+        self.ax_amp.legend(*zip(*labels), loc="best", fontsize=8)
+
+    def draw_dynamic(self, fig) -> None:
+        """Draw this figure's animated artists (after a full draw, or over the restored background)."""
+        for artist in self.dynamic:
+            if artist.figure is fig and artist.get_visible():
+                fig.draw_artist(artist)
+
+
+class _Blitter:
+    """Redraw a live figure's animated artists over its saved background; a full draw saves a new one.
+
+    draw_dynamic(fig) draws the figure's animated artists.
+    """
+
+    def __init__(self, fig, draw_dynamic):
+        self.fig, self.draw_dynamic, self.background = fig, draw_dynamic, None
+        fig.canvas.mpl_connect("draw_event", self._on_draw)
+
+    def _on_draw(self, event):
+        self.background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
+        self.draw_dynamic(self.fig)
+
+    def refresh(self, full: bool) -> None:
+        canvas = self.fig.canvas
+        if full or self.background is None:
+            canvas.draw_idle()
+            return
+        canvas.restore_region(self.background)
+        self.draw_dynamic(self.fig)
+        canvas.blit_whole(self.fig.bbox)
 
 
 def draw_state(state: ExplorerState, fig=None):
     """Pole map (left) and Bode plot of the chosen element (right), on one figure."""
     import matplotlib.pyplot as plt
 
-    from . import plotting
-
     if fig is None:
         fig = plt.figure(figsize=(11, 4.6))
     fig.clear()
     grid = fig.add_gridspec(2, 2, width_ratios=(1, 1.35))
-    ax_poles = fig.add_subplot(grid[:, 0])
     ax_amp = fig.add_subplot(grid[0, 1])
-    ax_phase = fig.add_subplot(grid[1, 1], sharex=ax_amp)
-    if state.model is not None and state.model.order:
-        plotting.pole_map([state.model], [state.model.name], ax=ax_poles)
-    else:
-        ax_poles.text(0.5, 0.5, "no augmented states" if state.model is not None else "not available",
-                      ha="center", va="center", transform=ax_poles.transAxes)
-        ax_poles.set_xlabel("Re $\\lambda$")
-        ax_poles.set_ylabel("Im $\\lambda$")
-    ax_poles.set_title("poles in the s plane")
-    i, j = state.element
-    names = state.mode_names
-    plotting.bode(state.k, state.curves, axes=(ax_amp, ax_phase), db=(i, j) == (0, 0), reference=state.reference,
-                  title=f"$A_{{{i + 1}{j + 1}}}$: {names[i]} due to {names[j]}")
+    panels = ExplorerFigure(fig.add_subplot(grid[:, 0]), (ax_amp, fig.add_subplot(grid[1, 1], sharex=ax_amp)))
+    panels.update(state)
     fig.tight_layout()
     return fig
 
 
-def slider(description: str, min: int, max: int, value: int):
-    """An IntSlider that updates on release (continuous_update=False), the workbook's slider factory."""
+def slider(description: str, min: int, max: int, value: int, continuous_update: bool = False):
+    """An IntSlider, by default updating on release; the live explorer follows a drag instead."""
     import ipywidgets as w
 
-    return w.IntSlider(value=value, min=min, max=max, step=1, description=description, continuous_update=False)
+    return w.IntSlider(value=value, min=min, max=max, step=1, description=description,
+                       continuous_update=continuous_update, style={"description_width": "initial"},
+                       layout=w.Layout(width="260px", max_width="100%"))
 
 
-def explorer(source: str = "printed Table 1", p: int = 1, static: bool = False, element=(0, 0)):
-    """The explorer widget: controls on top, the figure and the pole table below, updated in place."""
+#: The text shown where the explorer will be, by a viewer that cannot run it (before Run All).
+PLACEHOLDER = "The explorer: its controls and live plots appear here when the notebook's cells are run."
+
+#: Figure size of each live panel, in pixels (dpi 100); two side by side fit 1366 px, stacked fit 800.
+PANEL_PX = (420, 390)
+
+
+@lru_cache(maxsize=1)
+def _live_canvas_class():
+    from ipympl.backend_nbagg import Canvas
+
+    class LiveCanvas(Canvas):
+        """ipympl's canvas widget, able to send a blitted frame whole."""
+
+        def blit_whole(self, bbox=None):
+            # A whole frame, not a difference to the last one: the front end drops a frame when the
+            # next one arrives before it has loaded (a fast drag), and a later difference would be wrong.
+            self._force_full = True
+            self.blit(bbox)
+
+    return LiveCanvas
+
+
+def _live_figure(width_px: int, height_px: int):
+    """A matplotlib Figure on its own ipympl canvas widget (pyplot and the inline backend untouched)."""
+    from ipympl.backend_nbagg import FigureManager
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(width_px / 100, height_px / 100), dpi=100)
+    canvas = _live_canvas_class()(fig)
+    FigureManager(canvas, 0)
+    canvas.header_visible = False
+    canvas.footer_visible = False
+    canvas.resizable = False
+    canvas.toolbar_visible = False
+    canvas.layout.flex = "0 0 auto"
+    return fig
+
+
+def _element_options(data: AeroData) -> list:
+    names = data.mode_names
+    return [(f"A_{a + 1}{b + 1}: {names[a]} due to {names[b]}", (a, b)) for a in range(data.m) for b in range(data.m)]
+
+
+def _p_max(data: AeroData) -> int:
+    """One beyond what the data support, so that the explorer can say why that order is not available."""
+    return max(max_order(data.n_markov, False), max_order(data.n_markov, True)) + 1
+
+
+def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, element=(0, 0)):
+    """The explorer widget: controls on top, the live figures and the pole table below, updated in place."""
     import ipywidgets as w
-    import matplotlib.pyplot as plt
-    from IPython.display import display
 
-    names = paper.table1().mode_names
-    pairs = [(f"A_{a + 1}{b + 1}: {names[a]} due to {names[b]}", (a, b)) for a in range(3) for b in range(3)]
-    c_p = slider("order p", 0, 3, p)
-    c_static = w.Checkbox(value=static, description="static condition (Eq. 28)", indent=False)
-    c_source = w.Dropdown(options=list(SOURCES), value=source, description="data")
-    c_element = w.Dropdown(options=pairs, value=tuple(element), description="element")
-    out = w.Output()
+    from . import plotting
+
+    data = source_data(source)
+    c_p = slider("order p", 0, _p_max(data), p, continuous_update=True)
+    c_static = w.Checkbox(value=static, description="static condition (Eq. 28)", indent=False,
+                          layout=w.Layout(width="auto"))
+    wide = w.Layout(width="330px", max_width="100%")
+    c_source = w.Dropdown(options=list(SOURCES), value=source, description="data", layout=wide,
+                          style={"description_width": "initial"})
+    c_element = w.Dropdown(options=_element_options(data), value=tuple(element), description="element",
+                           layout=wide, style={"description_width": "initial"})
+    summary = w.HTML()
+    summary.add_class("aw-summary")
     table = w.HTML()
     table.add_class("aw-pole-table")
+    plotting.use_style()
+    fig_poles, fig_bode = _live_figure(*PANEL_PX), _live_figure(PANEL_PX[0] + 60, PANEL_PX[1])
+    ax_amp = fig_bode.add_subplot(2, 1, 1)
+    panels = ExplorerFigure(fig_poles.add_subplot(1, 1, 1), (ax_amp, fig_bode.add_subplot(2, 1, 2, sharex=ax_amp)),
+                            animated=True)
+    blitters = [_Blitter(fig_poles, panels.draw_dynamic), _Blitter(fig_bode, panels.draw_dynamic)]
+    fig_poles.subplots_adjust(left=0.17, right=0.96, top=0.92, bottom=0.13)
+    fig_bode.subplots_adjust(left=0.17, right=0.97, top=0.92, bottom=0.13, hspace=0.12)
+
+    busy = []
 
     def update(*_):
+        if busy:
+            return
         state = explorer_state(c_source.value, c_p.value, c_static.value, c_element.value)
-        table.value = state.pole_table_html()
-        with out:
-            out.clear_output(wait=True)
-            fig = draw_state(state)
-            display(fig)
-            plt.close(fig)
+        summary.value = f"<p>{state.summary}</p>"
+        table.value = state.poles_html() if state.model is not None else ""
+        full = panels.update(state)
+        for blitter in blitters:
+            blitter.refresh(full)
 
+    def new_source(change):
+        # Any number of modes and Markov parameters: the element list and the slider follow the data.
+        d = source_data(change["new"])
+        busy.append(True)
+        try:
+            c_p.max = _p_max(d)
+            options = _element_options(d)
+            keep = c_element.value if c_element.value in [v for _, v in options] else (0, 0)
+            c_element.options = options
+            c_element.value = keep
+        finally:
+            busy.clear()
+
+    c_source.observe(new_source, names="value")
     for control in (c_p, c_static, c_source, c_element):
         control.observe(update, names="value")
     update()
-    controls = w.HBox([w.VBox([c_p, c_static]), w.VBox([c_source, c_element])])
-    box = w.VBox([controls, out, table])
+    row = w.Layout(display="flex", flex_flow="row wrap", align_items="center", grid_gap="4px 16px")
+    controls = w.HBox([c_p, c_static, c_source, c_element], layout=row)
+    figures = w.HBox([fig_poles.canvas, fig_bode.canvas], layout=w.Layout(flex_flow="row wrap"))
+    box = _placeholder_box([controls, summary, figures, table], PLACEHOLDER)
+    box.add_class("aw-explorer")
     box.controls = {"p": c_p, "static": c_static, "source": c_source, "element": c_element}
-    box.output, box.table = out, table
+    box.figures, box.table, box.summary, box.panels = (fig_poles, fig_bode), table, summary, panels
+    return box
+
+
+@lru_cache(maxsize=4)
+def _box_class(text: str):
+    import ipywidgets as w
+
+    class Explorer(w.VBox):
+        """An explorer's box; a viewer without the widget state shows `text`, not a widget repr."""
+
+        def __repr__(self):
+            return text
+
+    return Explorer
+
+
+def _placeholder_box(children, text: str):
+    return _box_class(text)(children)
+
+
+# ------------------------------------------------------------------ the flutter explorer
+#: The flutter explorer's systems: the typical section of notebook 10 and the AR = 6 wing with the
+#: structure stated in `example` (ours, not the paper's).
+FLUTTER_SYSTEMS = ("typical section", "AR = 6 wing")
+#: The typical section's fixed data, the textbook case of notebook 10 (Hodges and Pierce): mass centre
+#: e = -1/10 and r^2 = 6/25 about the elastic axis; the elastic axis a, mu and sigma are on sliders.
+SECTION_E = -0.1
+SECTION_R2 = 6 / 25
+FLUTTER_U_MAX = {"typical section": 4.0, "AR = 6 wing": 6.0}
+FLUTTER_P_MAX = {"typical section": 4, "AR = 6 wing": 3}
+#: Theodorsen's A(k) is tabulated here and interpolated in log k for p-k (relative error below 1e-4,
+#: so that a whole V-g diagram takes a fraction of a second); the wing's vortex method likewise.
+THEODORSEN_K = np.logspace(-4, 2, 600)
+WING_K = np.logspace(-3, 1.5, 200)
+
+
+@dataclass
+class FlutterState:
+    """What the flutter explorer shows for one setting (speeds U = V / (b omega_ref), tau = omega_ref t).
+
+    roots: (n, 2m + N) eigenvalues of the state equation (2) + (15) at each of `speeds`; pk: (n, m)
+    p-k roots with the reference A(k) (`reference` says which); current, current_pk: the same at U.
+    """
+
+    system: str
+    U: float
+    p: int
+    static: bool
+    model_name: str
+    aero_stable: bool
+    speeds: np.ndarray
+    roots: np.ndarray
+    pk: np.ndarray
+    current: np.ndarray
+    current_pk: np.ndarray
+    reference: str
+    flutter_pk: object | None
+    flutter_ss: object | None
+    notes: str = ""
+
+    @property
+    def summary(self) -> str:
+        """Sentences: the p-k flutter point, the state equation's, and the state at the current speed."""
+        out = []
+        if self.flutter_pk is not None:
+            out.append(f"p-k with the {self.reference}: flutter at U = {self.flutter_pk.speed:.3f} "
+                       f"(omega / omega_ref = {self.flutter_pk.frequency:.3f}).")
+        else:
+            out.append(f"p-k with the {self.reference}: no flutter below U = {self.speeds[-1]:.1f}.")
+        if self.flutter_ss is not None:
+            diff = (f", {abs(self.flutter_ss.speed / self.flutter_pk.speed - 1):.1%} "
+                    f"{'low' if self.flutter_ss.speed < self.flutter_pk.speed else 'high'}"
+                    if self.flutter_pk is not None else "")
+            out.append(f"The state equation with the {self.model_name} model: U = {self.flutter_ss.speed:.3f}{diff}.")
+        elif self.aero_stable:
+            out.append(f"The state equation with the {self.model_name} model: no flutter below "
+                       f"U = {self.speeds[-1]:.1f}.")
+        top = self.current[np.argmax(self.current.real)]
+        if top.real < 0:
+            verdict = "stable"
+        elif abs(top.imag) < 1e-9:
+            verdict = "UNSTABLE: a real root has crossed (divergence, or an unstable aerodynamic lag)"
+        else:
+            verdict = "UNSTABLE: an oscillatory root has crossed (flutter)"
+        out.append(f"At U = {self.U:.2f} the state equation is {verdict}; its largest real part is {top.real:.3g}.")
+        return " ".join(out + ([self.notes] if self.notes else []))
+
+
+def _check_flutter_inputs(system, U, p, static, mu, sigma, a):
+    from . import validation
+
+    if system not in FLUTTER_SYSTEMS:
+        raise ValueError(f"system must be one of {FLUTTER_SYSTEMS}; got {system!r}")
+    U = validation.number("U", U)
+    if not 0 < U <= 10 * FLUTTER_U_MAX[system]:
+        raise ValueError(f"U must be a positive speed up to {10 * FLUTTER_U_MAX[system]:g}; got {U!r}")
+    p = validation.integer("p", p, minimum=0)
+    if p > FLUTTER_P_MAX[system]:
+        raise ValueError(f"p must be at most {FLUTTER_P_MAX[system]} for the {system}; got {p!r}")
+    return (U, p, validation.flag("static", static), validation.number("mu", mu), validation.number("sigma", sigma),
+            validation.number("a", a))
+
+
+@lru_cache(maxsize=16)
+def _flutter_system(system: str, mu: float, sigma: float, a: float):
+    """(the structure, A(k) for p-k, its name); the section's A(k) is Theodorsen's, tabulated."""
+    from .flutter import TypicalSection, interpolate_A
+    from .theodorsen import airfoil_A
+
+    if system == "typical section":
+        section = TypicalSection(a=a, e=SECTION_E, mu=mu, r2=SECTION_R2, sigma=sigma)
+        return section, interpolate_A(THEODORSEN_K, airfoil_A(THEODORSEN_K, a)), "exact Theodorsen function"
+    nc, ns = example.GRID
+    return (example.structure(), interpolate_A(WING_K, example.reference(k=WING_K)),
+            f"vortex method (our lattice {nc} x {ns})")
+
+
+@lru_cache(maxsize=16)
+def _pk_curves(system: str, mu: float, sigma: float, a: float, n_speeds: int):
+    """The p-k roots over the speed range and the p-k flutter point (None if none below U_max)."""
+    structure, A_of_k, _ = _flutter_system(system, mu, sigma, a)
+    u_max = FLUTTER_U_MAX[system]
+    speeds = np.linspace(u_max / n_speeds, u_max, n_speeds)
+    pk = np.array([structure.pk_roots(U, A_of_k) for U in speeds])
+    try:
+        point = structure.flutter_pk(A_of_k, U_max=u_max, n_scan=n_speeds)
+    except ValueError:
+        point = None
+    return speeds, pk, point
+
+
+@lru_cache(maxsize=32)
+def _aero_model(system: str, a: float, p: int, static: bool):
+    if system == "typical section":
+        from .flutter import TypicalSection
+
+        return TypicalSection(a=a, e=SECTION_E, mu=20.0, r2=SECTION_R2, sigma=0.4).aero_model(p, static)
+    model, _ = _build(example.data(), p, static)
+    return model
+
+
+@lru_cache(maxsize=32)
+def _state_space_curves(system: str, mu: float, sigma: float, a: float, p: int, static: bool, n_speeds: int):
+    structure, _, _ = _flutter_system(system, mu, sigma, a)
+    model = _aero_model(system, a, p, static)
+    u_max = FLUTTER_U_MAX[system]
+    speeds = np.linspace(u_max / n_speeds, u_max, n_speeds)
+    roots = np.array([structure.state_space_roots(model, U) for U in speeds])
+    point = None
+    if model.is_stable():
+        try:
+            point = structure.flutter_state_space(model, U_max=u_max, n_scan=n_speeds)
+        except ValueError:
+            point = None
+    return model, roots, point
+
+
+def flutter_state(system: str = "typical section", U: float = 2.0, p: int = 2, static: bool = True,
+                  mu: float = 20.0, sigma: float = 0.4, a: float = -0.2, n_speeds: int = 40) -> FlutterState:
+    """Everything the flutter explorer draws, as a plain function.
+
+    The typical section (mass centre e = SECTION_E, r^2 = SECTION_R2; elastic axis a, mass ratio mu,
+    frequency ratio sigma = omega_h / omega_theta) or the AR = 6 wing (`example.structure()`; mu, sigma
+    and a are not used), with the paper's aerodynamic model of degree p (2-D: exact Markov parameters
+    of Theodorsen's function; the wing: our lattice's data).  The state equation's roots and the p-k
+    roots with the exact reference are computed at n_speeds speeds up to FLUTTER_U_MAX, and at U.
+    """
+    U, p, static, mu, sigma, a = _check_flutter_inputs(system, U, p, static, mu, sigma, a)
+    if system != "typical section":
+        mu, sigma, a = 0.0, 0.0, 0.0          # one cache entry: the wing's structure is fixed
+    structure, A_of_k, reference = _flutter_system(system, mu, sigma, a)
+    speeds, pk, point_pk = _pk_curves(system, mu, sigma, a, n_speeds)
+    model, roots, point_ss = _state_space_curves(system, mu, sigma, a, p, static, n_speeds)
+    notes = ""
+    if not model.is_stable():
+        notes = (f"The {model.name} aerodynamic model is unstable by itself (a pole at "
+                 f"{np.max(model.poles().real):+.3g}), so the state equation has no flutter boundary.")
+    return FlutterState(system, U, p, static, model.name, model.is_stable(), speeds, roots, pk,
+                        structure.state_space_roots(model, U), structure.pk_roots(U, A_of_k), reference,
+                        point_pk, point_ss, notes)
+
+
+#: Roots with Im p above this are drawn in the V-g and V-omega diagrams (the structural, oscillatory ones).
+OSCILLATORY = 0.1
+
+
+def _damping(roots):
+    """g = 2 Re p / Im p of the oscillatory roots, with their frequencies: (g, omega), flattened."""
+    r = np.asarray(roots)
+    r = r[r.imag > OSCILLATORY]
+    return 2 * r.real / r.imag, r.imag
+
+
+class FlutterFigure:
+    """The flutter explorer's panels: the root locus (upper half plane), and V-g over V-omega.
+
+    The loci are drawn once for the structure and the model; the current speed's roots and the
+    speed marker are animated (blitted) when only U changes.
+    """
+
+    def __init__(self, ax_locus, ax_g, ax_w, animated: bool = False):
+        self.ax_locus, self.ax_g, self.ax_w, self.key = ax_locus, ax_g, ax_w, None
+        dyn = dict(animated=animated)
+        ax = ax_locus
+        ax.axvspan(0, 1e6, color="#c0392b", alpha=0.08, lw=0, label="right half plane (unstable)")
+        ax.axvline(0, color="0.3", lw=0.8)
+        (self.locus,) = ax.plot([], [], ".", ms=2.5, color="C0", alpha=0.45, label="state equation, all speeds")
+        (self.now,) = ax.plot([], [], "o", mfc="none", mec="C1", ms=9, mew=1.6, label="state equation at U", **dyn)
+        (self.now_pk,) = ax.plot([], [], "x", color="k", ms=8, mew=1.4, label="p-k at U", **dyn)
+        ax.set_xlabel("Re $p$ (growth rate)")
+        ax.set_ylabel("Im $p$ (frequency $\\omega / \\omega_{ref}$)")
+        ax.set_title("root locus of the state equation (2) + (15)")
+        self.pk_lines = [ax_g.plot([], [], "-", color="C2", lw=1.4)[0] for _ in range(4)] + \
+                        [ax_w.plot([], [], "-", color="C2", lw=1.4)[0] for _ in range(4)]
+        (self.ss_g,) = ax_g.plot([], [], ".", ms=3, color="C0")
+        (self.ss_w,) = ax_w.plot([], [], ".", ms=3, color="C0")
+        (self.flutter_g,) = ax_g.plot([], [], "*", ms=11, color="C1", mec="k", mew=0.6, zorder=4)
+        (self.flutter_w,) = ax_w.plot([], [], "*", ms=11, color="C1", mec="k", mew=0.6, zorder=4)
+        self.speed_lines = [ax_g.axvline(1, color="C1", lw=1.2, **dyn), ax_w.axvline(1, color="C1", lw=1.2, **dyn)]
+        ax_g.axhline(0, color="0.3", lw=0.8)
+        ax_g.set_ylabel("damping $g = 2\\,$Re $p$ / Im $p$")
+        ax_w.set_ylabel("frequency $\\omega / \\omega_{ref}$")
+        ax_w.set_xlabel("speed $U = V / (b\\,\\omega_{ref})$")
+        ax_g.tick_params(labelbottom=False)
+        self.dynamic = [self.now, self.now_pk, *self.speed_lines]
+
+    def update(self, state: FlutterState) -> bool:
+        """Move the artists to `state`; True if more than the speed changed (a full redraw is due)."""
+        key = (state.system, state.p, state.static, id(state.roots), id(state.pk))
+        full = key != self.key
+        if full:
+            self.key = key
+            self._draw_loci(state)
+        now = state.current[state.current.imag >= 0]
+        self.now.set_data(now.real, now.imag)
+        self.now_pk.set_data(state.current_pk.real, state.current_pk.imag)
+        for line in self.speed_lines:
+            line.set_xdata([state.U, state.U])
+        return full
+
+    def _draw_loci(self, state: FlutterState) -> None:
+        roots = state.roots[state.roots.imag >= 0]
+        self.locus.set_data(roots.real, roots.imag)
+        osc = state.roots[state.roots.imag > OSCILLATORY]
+        spread = np.concatenate([osc.ravel(), state.pk.ravel()])
+        re_lo, re_hi = min(np.min(spread.real), -0.05), max(np.max(spread.real), 0.05)
+        pad = 0.1 * (re_hi - re_lo)
+        self.ax_locus.set_xlim(re_lo - pad, re_hi + pad)
+        self.ax_locus.set_ylim(0, 1.15 * np.max(spread.imag))
+        self.ax_locus.legend(loc="upper left", fontsize=8)
+        m = state.pk.shape[1]
+        for n, line in enumerate(self.pk_lines):
+            mode, panel = n % 4, n // 4
+            line.set_visible(mode < m)
+            if mode < m:
+                r = state.pk[:, mode]
+                line.set_data(state.speeds, 2 * r.real / r.imag if panel == 0 else r.imag)
+        g, w = [], []
+        speeds = []
+        for U, r in zip(state.speeds, state.roots):
+            gi, wi = _damping(r)
+            g.append(gi)
+            w.append(wi)
+            speeds.append(np.full(gi.size, U))
+        speeds, g, w = np.concatenate(speeds), np.concatenate(g), np.concatenate(w)
+        self.ss_g.set_data(speeds, g)
+        self.ss_w.set_data(speeds, w)
+        points = [fp for fp in (state.flutter_pk, state.flutter_ss) if fp is not None]
+        self.flutter_g.set_data([fp.speed for fp in points], [0.0] * len(points))
+        self.flutter_w.set_data([fp.speed for fp in points], [fp.frequency for fp in points])
+        g_pk = 2 * state.pk.real / state.pk.imag
+        lo = max(min(np.min(g_pk), np.min(g, initial=0)), -1.0)
+        hi = min(max(np.max(g_pk), np.max(g, initial=0), 0.05), 0.6)
+        self.ax_g.set_xlim(0, state.speeds[-1])
+        self.ax_g.set_ylim(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo))
+        self.ax_w.set_xlim(0, state.speeds[-1])
+        self.ax_w.set_ylim(0, 1.15 * max(np.max(state.pk.imag), np.max(w, initial=0)))
+        self.ax_g.set_title("V-g and V-$\\omega$: p-k (lines) against the state equation (dots)")
+        self.ax_g.legend([self.pk_lines[0], self.ss_g, self.flutter_g],
+                         [f"p-k, {state.reference}", f"state equation, {state.model_name}", "flutter points"],
+                         loc="lower left", fontsize=8)
+
+    def draw_dynamic(self, fig) -> None:
+        for artist in self.dynamic:
+            if artist.figure is fig:
+                fig.draw_artist(artist)
+
+
+def draw_flutter_state(state: FlutterState, fig=None):
+    """The flutter explorer's panels on one figure (root locus left, V-g over V-omega right)."""
+    import matplotlib.pyplot as plt
+
+    if fig is None:
+        fig = plt.figure(figsize=(11, 4.6))
+    fig.clear()
+    grid = fig.add_gridspec(2, 2, width_ratios=(1, 1.2))
+    ax_g = fig.add_subplot(grid[0, 1])
+    panels = FlutterFigure(fig.add_subplot(grid[:, 0]), ax_g, fig.add_subplot(grid[1, 1], sharex=ax_g))
+    panels.update(state)
+    fig.tight_layout()
+    return fig
+
+
+#: What a viewer that cannot run the flutter explorer shows where it will be.
+FLUTTER_PLACEHOLDER = "The flutter explorer: its controls and live plots appear here when the cells are run."
+
+
+def flutter_explorer(system: str = "typical section", U: float = 2.0, p: int = 2, static: bool = True):
+    """The flutter explorer: sliders for the speed, the section's mass ratio, frequency ratio and elastic
+    axis, the order p and the static condition; the root locus with the current speed marked, V-g and
+    V-omega of p-k beside the state equation's roots, and each flutter speed.  Updated in place."""
+    import ipywidgets as w
+
+    from . import plotting
+
+    style = {"description_width": "initial"}
+    narrow = w.Layout(width="290px", max_width="100%")
+    c_system = w.Dropdown(options=FLUTTER_SYSTEMS, value=system, description="system", style=style,
+                          layout=w.Layout(width="230px", max_width="100%"))
+    c_U = w.FloatSlider(value=U, min=0.05, max=FLUTTER_U_MAX[system], step=0.01, description="speed U",
+                        continuous_update=True, readout_format=".2f", style=style, layout=narrow)
+    c_mu = w.FloatSlider(value=20.0, min=5.0, max=100.0, step=1.0, description="mass ratio μ",
+                         continuous_update=False, readout_format=".0f", style=style, layout=narrow)
+    c_sigma = w.FloatSlider(value=0.4, min=0.1, max=1.2, step=0.01, description="ω_h / ω_θ",
+                            continuous_update=False, readout_format=".2f", style=style, layout=narrow)
+    c_a = w.FloatSlider(value=-0.2, min=-0.55, max=0.35, step=0.01, description="elastic axis a",
+                        continuous_update=False, readout_format=".2f", style=style, layout=narrow)
+    c_p = slider("order p", 0, FLUTTER_P_MAX[system], p)
+    c_p.layout = narrow
+    c_static = w.Checkbox(value=static, description="static condition (Eq. 28)", indent=False,
+                          layout=w.Layout(width="auto"))
+    summary = w.HTML()
+    summary.add_class("aw-summary")
+    plotting.use_style()
+    fig_locus, fig_vg = _live_figure(*PANEL_PX), _live_figure(PANEL_PX[0] + 60, PANEL_PX[1])
+    ax_g = fig_vg.add_subplot(2, 1, 1)
+    panels = FlutterFigure(fig_locus.add_subplot(1, 1, 1), ax_g, fig_vg.add_subplot(2, 1, 2, sharex=ax_g),
+                           animated=True)
+    fig_locus.subplots_adjust(left=0.17, right=0.96, top=0.92, bottom=0.13)
+    fig_vg.subplots_adjust(left=0.17, right=0.97, top=0.92, bottom=0.13, hspace=0.12)
+    blitters = [_Blitter(fig_locus, panels.draw_dynamic), _Blitter(fig_vg, panels.draw_dynamic)]
+    busy = []
+
+    def update(*_):
+        if busy:
+            return
+        state = flutter_state(c_system.value, c_U.value, c_p.value, c_static.value, c_mu.value, c_sigma.value,
+                              c_a.value)
+        summary.value = f"<p>{state.summary}</p>"
+        full = panels.update(state)
+        for blitter in blitters:
+            blitter.refresh(full)
+
+    def new_system(change):
+        busy.append(True)
+        try:
+            section = change["new"] == "typical section"
+            for c in (c_mu, c_sigma, c_a):
+                c.disabled = not section
+            c_U.max = FLUTTER_U_MAX[change["new"]]
+            c_p.max = FLUTTER_P_MAX[change["new"]]
+        finally:
+            busy.clear()
+
+    c_system.observe(new_system, names="value")
+    for control in (c_system, c_U, c_mu, c_sigma, c_a, c_p, c_static):
+        control.observe(update, names="value")
+    new_system({"new": system})
+    update()
+    row = w.Layout(display="flex", flex_flow="row wrap", align_items="center", grid_gap="4px 16px")
+    controls = w.HBox([c_system, c_U, c_p, c_static, c_mu, c_sigma, c_a], layout=row)
+    figures = w.HBox([fig_locus.canvas, fig_vg.canvas], layout=w.Layout(flex_flow="row wrap"))
+    box = _placeholder_box([controls, summary, figures], FLUTTER_PLACEHOLDER)
+    box.add_class("aw-flutter")
+    box.controls = {"system": c_system, "U": c_U, "mu": c_mu, "sigma": c_sigma, "a": c_a, "p": c_p,
+                    "static": c_static}
+    box.figures, box.summary, box.panels = (fig_locus, fig_vg), summary, panels
     return box

@@ -3,12 +3,15 @@
     python book/build.py [--out DIR] [--fresh]      (bash workbook.sh book runs this)
 
 Nothing is re-executed: the notebooks' saved outputs are the book's figures and numbers. The
-notebooks are staged into DIR/src, with three changes made to the copies only:
+notebooks are staged into DIR/src, with these changes made to the copies only:
 
 * the chapters are the notebooks in the order the start page (00-start) links them, then any
   notebook it does not link, by name (so a new notebook is never left out; the build says so);
 * cells tagged ``solution`` are folded away (closed until the reader opens them);
+* "notebook 03" in the text becomes a link to that chapter;
 * a widget's saved output (which needs a live kernel) becomes a pointer to "Run it yourself".
+
+"Run it yourself" (book/run-it-yourself.md) gets the table of workbook.sh's commands from the script.
 
 Sphinx with MyST-NB and the book theme then writes DIR/html. MathJax comes from a Python package
 and is copied into the site, so the book opens with no network at all.
@@ -66,6 +69,22 @@ def fold_solution(cell: dict) -> None:
         cell["source"] = f"{fence}{{solution}}\n{source.rstrip()}\n{fence}\n"
 
 
+PROTECTED = re.compile(r"(```.*?```|`[^`\n]*`|\$\$.*?\$\$|\$[^$\n]*\$|\[[^\]\n]*\]\([^)\s]*\))", re.S)
+MENTION = re.compile(r"\b([Nn]otebooks?)"                                   # "notebook 03", "notebooks 04-05"
+                     r"(\s+\d\d\b(?!-[A-Za-z])(?:(?:\s*,\s*|\s+(?:and|or|to)\s+|\s*[–-]\s*)\d\d\b)*)")
+
+
+def link_mentions(source: str, pages: dict[str, str], this: str) -> str:
+    """'notebook 03' and 'notebooks 04-05' in the text become links to those chapters (not in code or math)."""
+    def numbers(match):
+        linked = re.sub(r"\d\d", lambda n: f"[{n[0]}]({pages[n[0]]}.ipynb)"
+                        if n[0] in pages and pages[n[0]] != this else n[0], match[2])
+        return match[1] + linked
+
+    parts = PROTECTED.split(source)
+    return "".join(part if i % 2 else MENTION.sub(numbers, part) for i, part in enumerate(parts))
+
+
 def widget_outputs_to_note(cell: dict) -> None:
     for out in cell.get("outputs", []):
         data = out.get("data", {})
@@ -77,7 +96,10 @@ def stage_notebook(path: Path, order: list[str]) -> dict:
     name = path.stem
     nb = json.loads(path.read_text(encoding="utf-8"))
     nb["metadata"].pop("widgets", None)    # saved widget state would pull in widget JavaScript
+    pages = {n[:2]: n for n in order if re.match(r"\d\d-", n)}
     for cell in nb["cells"]:
+        if cell["cell_type"] == "markdown":
+            cell["source"] = link_mentions("".join(cell["source"]), pages, name)
         if "solution" in cell.get("metadata", {}).get("tags", []):
             fold_solution(cell)
         widget_outputs_to_note(cell)
@@ -86,6 +108,30 @@ def stage_notebook(path: Path, order: list[str]) -> dict:
         nb["cells"].append({"cell_type": "markdown", "metadata": {}, "id": "book-toctree",
                             "source": f"```{{toctree}}\n:hidden:\n:maxdepth: 1\n\n{chapters}\n```\n"})
     return nb
+
+
+COMMAND = re.compile(r"^#\s+(bash workbook\.sh \w+(?: [A-Z-]+)*)\s{2,}(\S.*)$")
+CONTINUED = re.compile(r"^#\s{10,}(\S.*)$")       # a description's next line, indented under it
+
+
+def workbook_commands() -> list[tuple[str, str]]:
+    """The commands workbook.sh lists in its header, with what each does."""
+    commands = []
+    for line in (ROOT / "workbook.sh").read_text(encoding="utf-8").splitlines():
+        if not line.startswith("#"):
+            break
+        if match := COMMAND.match(line):
+            commands.append([match[1], match[2]])
+        elif (match := CONTINUED.match(line)) and commands:
+            commands[-1][1] += " " + match[1]
+    return [tuple(c) for c in commands]
+
+
+def run_it_yourself() -> str:
+    """The 'Run it yourself' page, with the table of workbook.sh's commands as the script states them."""
+    table = "| command | what it does |\n|---|---|\n" + "".join(
+        f"| `{cmd}` | {what.replace('|', '/')} |\n" for cmd, what in workbook_commands())
+    return (BOOK / "run-it-yourself.md").read_text(encoding="utf-8").replace("<!-- workbook.sh commands -->", table)
 
 
 def write_if_changed(path: Path, text: str) -> None:
@@ -104,7 +150,7 @@ def stage(src: Path, notebooks: Path = NOTEBOOKS) -> list[str]:
     for name in order:
         staged = stage_notebook(notebooks / f"{name}.ipynb", order)
         write_if_changed(src / f"{name}.ipynb", json.dumps(staged, indent=1))
-    write_if_changed(src / "run-it-yourself.md", (BOOK / "run-it-yourself.md").read_text(encoding="utf-8"))
+    write_if_changed(src / "run-it-yourself.md", run_it_yourself())
     if (notebooks / "figures").is_dir():      # images that markdown cells may show
         shutil.copytree(notebooks / "figures", src / "figures", dirs_exist_ok=True)
     for old in src.iterdir():                 # a notebook deleted or renamed on main
@@ -145,7 +191,7 @@ def main(argv=None) -> None:
     html = args.out.resolve() / "html"
     print(f"book: {len(order)} notebooks + 'Run it yourself' in {time.perf_counter() - t0:.1f} s -> "
           f"{html / 'index.html'}")
-    print(f"book: to read it, open that file, or serve it: python -m http.server -d {html} -b 127.0.0.1")
+    print(f"book: to read it, open that file, or serve it: python3 -m http.server -d {html} -b 127.0.0.1")
 
 
 if __name__ == "__main__":

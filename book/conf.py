@@ -33,6 +33,7 @@ html_theme = "sphinx_book_theme"
 html_title = "Miyazawa & Washizu (1983): a workbook"
 html_static_path = ["_static"]
 html_css_files = ["aw-book.css"]
+html_js_files = ["aw-search.js"]        # MathJax for the TeX that search results quote
 html_extra_path = ["extra"]             # index.html: opens the start page
 html_last_updated_fmt = None
 html_copy_source = False
@@ -40,6 +41,8 @@ html_show_sourcelink = False
 html_context = {"default_mode": "light"}   # the theme's light/dark switch starts on light
 html_theme_options = {
     "show_toc_level": 2,
+    "home_page_in_toc": True,            # the start page heads the table of contents
+    "navbar_persistent": [],             # one search field (in the sidebar), no second one in a top bar
     "use_download_button": False,
     "use_fullscreen_button": False,
     "use_repository_button": False,

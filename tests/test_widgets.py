@@ -1,10 +1,17 @@
 """The explorer's plain function, without widgets, and the widget wiring without a browser."""
 
+import json
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 import aeroworkbook as aw
 from aeroworkbook import widgets as W
+
+ROOT = Path(__file__).resolve().parents[1]
+LATTICE = [name for name in W.SOURCES if name.startswith("our lattice")]
 
 
 def test_static_condition_at_p1_destabilises():
@@ -19,45 +26,231 @@ def test_static_condition_at_p1_destabilises():
 def test_impossible_combination_is_explained_not_raised():
     s = W.explorer_state("printed Table 1", p=3)
     assert s.model is None and s.stable is None
-    assert "needs 6 Markov parameters" in s.message and "p <= 2" in s.message
+    assert "p = 3 needs 6 Markov parameters, but the printed Table 1 holds 4: choose p <= 2." in s.message
     assert "Not available" in s.pole_table_html()
     assert s.curves and s.curves[0][0] == "0th order"       # the nonmemory curve is still drawn
 
 
-def test_lattice_source_curves_and_reference():
-    s = W.explorer_state("our lattice, 20 x 30 (default)", p=2, static=True, element=(0, 1))
+def test_lattice_source_drawn_against_its_own_reference():
+    s = W.explorer_state(W.DEFAULT_SOURCE, p=2, static=True, element=(0, 1))
     assert s.stable
-    labels = [c[0] for c in s.curves]
-    assert labels == ["0th order", "6th order, static condition"]
+    assert [c[0] for c in s.curves] == ["0th order", "6th order, static condition"]
     label, k_ref, ref = s.reference
-    assert label == "vortex method" and ref.shape == k_ref.shape
-    # the model follows the reference at k = 0 (static condition) to within 1 %
+    assert label == "vortex method (20 x 30)" and ref.shape == k_ref.shape
+    assert W.source_reference(W.DEFAULT_SOURCE).data is None and s.mismatch is None
+    # the model meets its own reference at k = 0 (static condition) to round-off
     A0 = s.model.frequency_response([0.0])[0, 0, 1]
     assert abs(A0 - aw.vlm.harmonic(aw.example.wing(), aw.modes.paper_modes(), [0.0])[0, 0, 1]) < 1e-8
+    assert "Against its reference this model is off by" in s.message
+
+
+def test_each_lattice_grid_has_its_own_reference():
+    for name in LATTICE:
+        ref = W.source_reference(name)
+        nc, ns = (int(v) for v in re.findall(r"(\d+) x (\d+)", name)[0])
+        assert ref.data is None and f"{nc} x {ns}" in ref.label
+        A = aw.vlm.harmonic(aw.example.wing((nc, ns)), aw.modes.paper_modes(), ref.k)
+        np.testing.assert_allclose(ref.A, A)
+
+
+def test_printed_table1_mismatch_is_drawn_and_labelled():
+    """The paper prints no vortex-method numbers: Table 1 is drawn against our lattice's, with the
+    same model from our lattice's data beside it and the gap called a difference in the data."""
+    s = W.explorer_state("printed Table 1", p=2, static=True, element=(1, 1))
+    label = s.reference[0]
+    assert "our lattice" in label and "not the paper's" in label
+    assert s.mismatch == "same model, from the reference's data"
+    twin = dict(s.curves)[s.mismatch]
+    with pytest.warns(aw.IllConditionedWarning):           # as the explorer says: cond(S0) ~ 1e6
+        lattice = aw.build_model(W.source_data(W.DEFAULT_SOURCE), 2, True)
+    np.testing.assert_allclose(twin, lattice.frequency_response(s.k)[:, 1, 1])
+    k_ref = s.reference[1]
+    gap = aw.example.band_errors(s.model.frequency_response(k_ref)[:, 1, 1],
+                                   lattice.frequency_response(k_ref)[:, 1, 1], k_ref)["k <= 0.1"]
+    assert f"a difference in the data (up to {gap:.0%} at k <= 0.1" in s.message and "not model error" in s.message
+    # where Table 1 cannot give the model, the 0th-order curves are compared instead
+    s3 = W.explorer_state("printed Table 1", p=3)
+    assert s3.mismatch.startswith("0th order") and "0th-order curves" in s3.message
+
+
+@pytest.mark.parametrize("source", list(W.SOURCES))
+def test_messages_are_sentences(source):
+    for p in range(0, 6):
+        for static in (False, True):
+            text = W.explorer_state(source, p, static).summary
+            assert text[0].isupper() and text.endswith("."), text
+            assert "the our" not in text and "  " not in text and ".." not in text, text
+
+
+def test_default_is_a_source_with_its_own_reference():
+    assert W.DEFAULT_SOURCE in LATTICE
+    assert W.explorer_state().source == W.DEFAULT_SOURCE
+
+
+def test_what_to_try_is_true_on_every_grid():
+    """Each sentence of notebook 08's "What to try", checked on every source it speaks of."""
+    nb = json.loads((ROOT / "notebooks" / "08-explorer.ipynb").read_text())
+    text = "".join(nb["cells"][0]["source"])
+    held = {name: W.source_data(name).n_markov for name in W.SOURCES}
+    assert held == {"printed Table 1": 4, "our lattice, 10 x 15": 4, "our lattice, 20 x 30 (default)": 6,
+                    "our lattice, 40 x 30": 6}
+    assert "The printed Table 1 and our lattice on the coarse 10 × 15 grid hold four Markov parameters" in text
+    assert "On the 20 × 30 and 40 × 30 grids our lattice holds six" in text
+    # "Static condition at p = 1 ... a pole crosses; p = 2 stable again; our lattice's data do the same on every grid"
+    assert "Our lattice's data do the same on every grid" in text
+    for name in W.SOURCES:
+        assert W.explorer_state(name, 1, False).stable and not W.explorer_state(name, 1, True).stable, name
+        assert W.explorer_state(name, 2, True).stable, name
+        assert W.explorer_state(name, 3).model is None or held[name] >= 6
+    # "At p = 3 without the static condition, compare the 20 x 30 and 40 x 30 grids: on one, a fast pole ..."
+    assert "compare the 20 × 30 and 40 × 30 grids: on one, a fast pole lands" in text
+    unstable = [not W.explorer_state(name, 3).stable for name in ("our lattice, 20 x 30 (default)",
+                                                                   "our lattice, 40 x 30")]
+    assert sum(unstable) == 1
+
+
+def two_mode_source():
+    """A new source is one entry: the 2-D airfoil's exact data with Theodorsen's function as its reference."""
+    a = -0.2
+    k = np.logspace(-2, 1, 31)
+    return W.DataSource(
+        name="airfoil (2-D, exact)", phrase="the exact airfoil data",
+        data=lambda: aw.theodorsen.airfoil_aero_data(a, 6),
+        reference=lambda: W.Reference("Theodorsen", k, aw.theodorsen.airfoil_A(k, a)), method="svd")
+
+
+@pytest.fixture
+def airfoil_source():
+    source = W.register(two_mode_source())
+    yield source.name
+    del W.SOURCES[source.name]
+
+
+def test_a_new_source_is_one_entry_with_any_number_of_modes(airfoil_source):
+    data = W.source_data(airfoil_source)
+    assert data.m == 2
+    s = W.explorer_state(airfoil_source, p=1, element=(1, 0))
+    assert s.model is not None and s.model.m == 2 and s.mismatch is None
+    assert s.reference[0] == "Theodorsen"
+    with pytest.raises(ValueError, match="element must index the 2 x 2 matrix"):
+        W.explorer_state(airfoil_source, p=1, element=(2, 0))
+    with pytest.raises(TypeError, match="needs a DataSource"):
+        W.register({"name": "x"})
 
 
 def test_p0_and_bad_inputs():
     s = W.explorer_state("printed Table 1", p=0)
-    assert s.model.order == 0 and s.stable and len(s.curves) == 1
+    assert s.model.order == 0 and s.stable and len(s.curves) == 2      # 0th order, and the mismatch twin
+    assert "no augmented states" in s.summary
     with pytest.raises(ValueError, match="unknown data source"):
         W.explorer_state("table 9", p=1)
     with pytest.raises(ValueError, match="element must index"):
         W.explorer_state("printed Table 1", p=1, element=(3, 0))
+    with pytest.raises(ValueError, match="element must be a pair"):
+        W.explorer_state("printed Table 1", p=1, element="a")
 
 
-def test_widget_wiring_updates_in_place():
+def test_frame_holds_the_reference_and_every_stable_model():
+    for name in W.SOURCES:
+        f = W.explorer_frame(name, (0, 1))
+        s = W.explorer_state(name, 2, True, (0, 1))
+        ref = np.abs(s.reference[2])
+        assert f.amplitude[0] <= ref.min() and ref.max() <= f.amplitude[1]
+        assert f.re[0] <= s.poles.real.min() and f.im[1] >= np.abs(s.poles.imag).max()
+
+
+def test_widget_wiring_updates_in_place(airfoil_source):
     import matplotlib
 
     matplotlib.use("Agg")
     box = W.explorer()
+    assert repr(box) == W.PLACEHOLDER and box._repr_mimebundle_()["text/plain"] == W.PLACEHOLDER
     c = box.controls
-    assert c["p"].continuous_update is False
-    before = box.table.value
+    assert c["p"].continuous_update is True                   # the figure follows a drag
+    lines = [line for line in box.panels.lines["model"]]
+    before = box.summary.value
     c["p"].value = 2
-    after = box.table.value
-    assert after != before and "6th order" in after
+    assert box.summary.value != before and "6th-order" in box.summary.value
+    assert [line for line in box.panels.lines["model"]] == lines     # the same artists, moved
     c["static"].value = True
-    assert "static condition" in box.table.value
-    c["p"].value = 3
-    assert "Not available" in box.table.value
-    # (That the figure is replaced in place, not piled up, needs a front end: tests/test_browser.py.)
+    assert "with the static condition" in box.summary.value
+    c["p"].value = 4
+    assert "Not available" in box.summary.value and box.table.value == ""
+    # Another source: the element list and the slider follow its modes and Markov parameters.
+    c["source"].value = airfoil_source
+    assert len(c["element"].options) == 4 and c["p"].max == 4
+    assert "Theodorsen" in [t.get_text() for t in box.panels.ax_amp.get_legend().get_texts()]
+    c["source"].value = "printed Table 1"
+    assert len(c["element"].options) == 9 and c["p"].max == 3
+
+
+# ------------------------------------------------------------------ the flutter explorer
+def test_flutter_state_of_the_typical_section_matches_exact_p_k():
+    """The p-k flutter point from the tabulated Theodorsen function is the exact one (notebook 10:
+    U = 2.184, omega = 0.649); the state equation with p = 2 and the static condition 0.3 % low."""
+    from aeroworkbook.flutter import TypicalSection
+
+    s = W.flutter_state("typical section", U=2.0, p=2, static=True)
+    exact = TypicalSection(a=-0.2, e=W.SECTION_E, mu=20.0, r2=W.SECTION_R2, sigma=0.4).flutter_pk(n_scan=41)
+    assert abs(s.flutter_pk.speed / exact.speed - 1) < 1e-4 and abs(s.flutter_pk.frequency - exact.frequency) < 1e-3
+    assert abs(s.flutter_ss.speed / s.flutter_pk.speed - 1 + 0.003) < 0.002
+    assert "p-k with the exact Theodorsen function: flutter at U = 2.184" in s.summary
+    assert "0.3% low" in s.summary and "At U = 2.00 the state equation is stable" in s.summary
+    N = TypicalSection(a=-0.2, e=W.SECTION_E, mu=20.0, r2=W.SECTION_R2, sigma=0.4).aero_model(2, True).order
+    assert s.roots.shape == (40, 2 * 2 + N) and s.pk.shape == (40, 2)
+
+
+def test_flutter_state_reads_the_speed():
+    below = W.flutter_state(U=2.0)
+    above = W.flutter_state(U=2.5)
+    assert np.max(below.current.real) < 0 < np.max(above.current.real)
+    assert "oscillatory root has crossed (flutter)" in above.summary
+    assert below.roots is above.roots                      # the loci are not recomputed for a new speed
+
+
+def test_flutter_sliders_move_the_root_locus():
+    base = W.flutter_state()
+    for change in ({"mu": 40.0}, {"sigma": 0.6}, {"a": -0.3}, {"p": 1}, {"static": False}):
+        other = W.flutter_state(**change)
+        a, b = np.sort_complex(other.roots[-1]), np.sort_complex(base.roots[-1])
+        assert a.shape != b.shape or not np.allclose(a, b), change
+
+
+def test_flutter_state_of_the_wing_and_an_unstable_model():
+    s = W.flutter_state("AR = 6 wing", U=3.0, p=2, static=True)
+    assert "vortex method" in s.reference and s.pk.shape[1] == 3
+    assert abs(s.flutter_ss.speed / s.flutter_pk.speed - 1) < 0.01          # notebook 10: within 0.3 %
+    bad = W.flutter_state("AR = 6 wing", U=3.0, p=1, static=True)        # Table 2c's kind: unstable alone
+    assert not bad.aero_stable and bad.flutter_ss is None
+    assert "unstable by itself" in bad.summary
+
+
+def test_flutter_state_bad_input():
+    with pytest.raises(ValueError, match="system must be one of"):
+        W.flutter_state("glider")
+    with pytest.raises(ValueError, match="U must be a positive speed"):
+        W.flutter_state(U=-1.0)
+    with pytest.raises(ValueError, match="p must be at most 3"):
+        W.flutter_state("AR = 6 wing", p=4)
+    with pytest.raises(ValueError, match="static must be True or False"):
+        W.flutter_state(static="yes")
+    with pytest.raises(ValueError, match="mu"):
+        W.flutter_state(mu=float("nan"))
+
+
+def test_flutter_widget_updates_in_place():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    box = W.flutter_explorer()
+    assert repr(box) == W.FLUTTER_PLACEHOLDER
+    c = box.controls
+    locus = box.panels.locus.get_xydata().copy()
+    text = box.summary.value
+    c["U"].value = 2.5                                      # the speed: only the markers move
+    assert box.summary.value != text and np.array_equal(box.panels.locus.get_xydata(), locus)
+    assert box.panels.speed_lines[0].get_xdata()[0] == 2.5
+    c["mu"].value = 40.0                                    # the structure: a new locus
+    assert not np.array_equal(box.panels.locus.get_xydata(), locus)
+    c["system"].value = "AR = 6 wing"
+    assert c["mu"].disabled and c["p"].max == 3 and "vortex method" in box.summary.value

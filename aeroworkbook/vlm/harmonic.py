@@ -48,7 +48,7 @@ def harmonic_from_operators(ops: Operators, k) -> np.ndarray:
                   f"the harmonic solution at {k.size} frequencies with {ops.rows} wake rows",
                   "ask for fewer frequencies or a shorter wake_length")
     dt = ops.lattice.dx
-    e, p1, p0 = ops._e, ops._p1, ops._p0
+    e, p1, p0 = ops.slice_te, ops.slice_p1, ops.slice_p0
     ns = ops.lattice.ns
     r = np.arange(1, ops.rows + 1)
     # Wake row r carries the trailing-edge strength of r steps ago: phase exp(-jk r dt).

@@ -1,0 +1,77 @@
+"""Exercises of notebook 09: the 2-D analytic case, Theodorsen's function."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .checking import Array, Exercise, Number
+
+NOTEBOOK = "09-two-dimensional-analytic-case"
+
+
+def _c(n):
+    from ..theodorsen import series_coefficients
+
+    return series_coefficients(n)
+
+
+theodorsen_markov = Exercise(
+    NOTEBOOK, "theodorsen_markov",
+    "The first two Markov parameters [c1, c2] of C(k), from dividing the asymptotic series of K1 by that of K0 + K1, "
+    "to 3 significant figures.",
+    Array((2,), 3), lambda: _c(3)[1:3],
+    lambda ref: (f"[c1, c2] = [{ref[0]:g}, {ref[1]:g}] = [1/8, -1/16]: C ~ 1/2 + (1/8)(jk)^-1 - (1/16)(jk)^-2 + ..."),
+    "with x = (jk)^-1, K1 ~ 1 + (3/8) x - (15/128) x^2 and K0 ~ 1 - (1/8) x + (9/128) x^2 (after the common factor); "
+    "divide the series term by term",
+    lambda: [(_c(2)[0:2], "c0 = 1/2 is the nonmemory part; the Markov parameters start at c1"),
+             (-_c(3)[1:3], "the signs: C falls from 1 at k = 0 toward 1/2, and c1 = +1/8")],
+)
+
+
+S_EX = 4.0
+
+
+def _model(static=True):
+    from ..model import build_model
+    from ..theodorsen import lift_deficiency_data
+
+    return build_model(lift_deficiency_data(2), 1, static=static)
+
+
+def _wagner_model(static=True):
+    from ..theodorsen import lift_deficiency_data
+
+    m = _model(static)
+    return float(lift_deficiency_data(2).A0[0, 0] + m.memory_step_response(np.array([S_EX]))[0, 0, 0])
+
+
+def _wagner_slips():
+    from ..theodorsen import wagner
+
+    return [(_wagner_model(False), "that is the p = 1 model without the static condition (F = c2 / c1 = -1/2); with "
+                                   "it, H F^-1 G = -1/2 fixes lambda"),
+            (_wagner_model() - 0.5, "that is the memory part alone; add the nonmemory 1/2 (C at infinite k)"),
+            (float(wagner(S_EX)), "that is Wagner's function itself (th.wagner); the question asks for the model's")]
+
+
+wagner_p1_static = Exercise(
+    NOTEBOOK, "wagner_p1_static",
+    f"The p = 1 model of C(k) with the static condition, built by hand (lambda from Eqs. 28-29), as an approximation "
+    f"of Wagner's function: its value at s = {S_EX:g}, 1/2 + H G (e^(lambda s) - 1) / lambda, to 3 significant "
+    "figures.",
+    Number(3), _wagner_model,
+    lambda ref: (f"lambda = H G / (H F^-1 G) = (1/8) / (-1/2) = -1/4, and 1/2 + (1/2)(1 - e^-1) = {ref:.4f}; Wagner's "
+                 "function is lower there: one exponential with the right start and the right end rises too fast "
+                 "in between"),
+    "with m = 1 everything is a scalar: H G = c1 = 1/8 and H F^-1 G = H G / lambda = -1/2 give lambda; the memory's "
+    "step response is the integral of H e^(lambda t) G from 0 to s",
+    _wagner_slips,
+)
+
+EXERCISES = [theodorsen_markov, wagner_p1_static]
+
+check_theodorsen_markov = theodorsen_markov.check
+check_wagner_p1_static = wagner_p1_static.check
+
+__all__ = ["NOTEBOOK", "EXERCISES", "check_theodorsen_markov", "check_wagner_p1_static"]
+
