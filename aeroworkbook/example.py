@@ -301,7 +301,7 @@ def table1_rows(ours, printed=None) -> list:
     """Table 1 entry by entry, ours beside the printed one, with the relative difference."""
     printed = paper.table1() if printed is None else printed
     rows = []
-    for name, a, b in zip(TABLE1_NAMES, _table1_matrices(ours), _table1_matrices(printed, "printed")):
+    for name, a, b in zip(TABLE1_NAMES, _table1_matrices(ours), _table1_matrices(printed)):
         for i in range(3):
             for j in range(3):
                 rel = float(abs(a[i, j] - b[i, j]) / abs(b[i, j]))
@@ -314,7 +314,7 @@ def table1_text(ours, printed=None) -> str:
     """Table 1 as the paper prints it (three rows per matrix), ours / printed / difference side by side."""
     printed = paper.table1() if printed is None else printed
     lines = [f"{'':12s}{'ours (lattice)':^36s}  {'printed Table 1':^36s}  {'relative difference':^24s}"]
-    for name, a, b in zip(TABLE1_NAMES, _table1_matrices(ours), _table1_matrices(printed, "printed")):
+    for name, a, b in zip(TABLE1_NAMES, _table1_matrices(ours), _table1_matrices(printed)):
         for i in range(3):
             lab = name if i == 0 else ""
             rel = np.abs(a[i] - b[i]) / np.abs(b[i])

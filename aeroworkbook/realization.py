@@ -230,7 +230,7 @@ def forget_reports() -> None:
     _REPORTED.clear()
 
 
-def report(data, cond: Conditioning, stacklevel: int = 2) -> None:
+def report(data, cond: Conditioning) -> None:
     """Warn (IllConditionedWarning) about an ill-conditioned build, once per data set and session.
 
     A data set whose conditioning has been reported, by this warning or by `conditioning`, does not
@@ -242,9 +242,11 @@ def report(data, cond: Conditioning, stacklevel: int = 2) -> None:
     if key in _REPORTED:
         return
     _REPORTED.add(key)
-    warnings.warn(f"{cond}. Reported once per data set; every model holds it in model.conditioning "
-                  "(see aeroworkbook.rounding.pole_spread, or method='svd')", IllConditionedWarning,
-                  stacklevel=stacklevel + 1)
+    # Issued under the package's name rather than the caller's file and line: the message names the
+    # data set and p, and a notebook that shows it shows the same text on every machine.
+    warnings.warn_explicit(f"{cond}. Reported once per data set; every model holds it in model.conditioning "
+                           "(see aeroworkbook.rounding.pole_spread, or method='svd')", IllConditionedWarning,
+                           filename="aeroworkbook", lineno=0, module="aeroworkbook.realization")
 
 
 def _pole_error(seq, p: int, precision: float, realize, poles) -> np.ndarray:

@@ -19,10 +19,10 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import example, paper
+from . import example, paper, validation
 from .aerodata import AeroData
 from .model import FiniteStateModel, build_model
-from .realization import max_order, required_markov
+from .realization import check_order, max_order, required_markov
 
 __all__ = ["DataSource", "Reference", "SOURCES", "register", "source_data", "source_reference", "DEFAULT_SOURCE",
            "ExplorerState", "explorer_state", "Frame", "explorer_frame", "ExplorerFigure", "draw_state", "explorer",
@@ -230,7 +230,7 @@ def explorer_state(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = Fals
     if not (0 <= i < data.m and 0 <= j < data.m):
         raise ValueError(f"element must index the {data.m} x {data.m} matrix; got {element!r}")
     k = example.FIGURE_K if k is None else np.asarray(k, dtype=float)
-    p, static = int(p), bool(static)
+    p, static = check_order(p), validation.flag("static", static)
     state = ExplorerState(source, p, static, (i, j), data.mode_names, None, "", k,
                           curves=[("0th order", build_model(data, 0).frequency_response(k)[:, i, j])],
                           reference=(ref.label, ref.k, ref.A[:, i, j]))

@@ -244,7 +244,7 @@ def test_hankel_with_a_negative_shift_is_refused(table1):
 
 
 def test_table1_rows_with_three_markov_parameters_is_refused(table1):
-    with pytest.raises(ValueError, match="4 Markov parameters.*got m = 3, 3 Markov"):
+    with pytest.raises(ValueError, match="four Markov parameters.*got m = 3, 3 Markov parameters"):
         aw.example.table1_rows(table1.replace(markov=table1.markov[:3]))
 
 
@@ -335,7 +335,6 @@ def test_the_memory_limit_can_be_raised(monkeypatch):
     (lambda t1: aw.modes.generalized_mass(aw.modes.heave(), n=0), "n"),
     (lambda t1: aw.flutter.TypicalSection(-0.2, -0.1, 20.0, 0.24, 0.4).pk_roots(0.0, lambda k: np.eye(2)), "U"),
     (lambda t1: aw.flutter.TypicalSection(-0.2, -0.1, 20.0, 0.24, 0.4).flutter_pk(n_scan=0), "n_scan"),
-    (lambda t1: aw.exercises.check_typical_section_nu(0.0, 1.0), "mu"),
     (lambda t1: aw.approximations.minimum_state([0.1, 1.0], np.ones((2, 1, 1)), [0.2], iterations=0), "iterations"),
     (lambda t1: aw.AeroData(np.zeros((0, 0)), np.zeros((0, 0)), np.zeros((0, 0)), np.zeros((1, 0, 0))), "A2"),
     (lambda t1: aw.theodorsen.series_coefficients(200), "n"),

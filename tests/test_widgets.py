@@ -61,8 +61,9 @@ def test_printed_table1_mismatch_is_drawn_and_labelled():
     assert "our lattice" in label and "not the paper's" in label
     assert s.mismatch == "same model, from the reference's data"
     twin = dict(s.curves)[s.mismatch]
-    with pytest.warns(aw.IllConditionedWarning):           # as the explorer says: cond(S0) ~ 1e6
-        lattice = aw.build_model(W.source_data(W.DEFAULT_SOURCE), 2, True)
+    # the explorer's build above already reported these data (once per data set); the model says it too
+    lattice = aw.build_model(W.source_data(W.DEFAULT_SOURCE), 2, True)
+    assert lattice.conditioning.ill_conditioned
     np.testing.assert_allclose(twin, lattice.frequency_response(s.k)[:, 1, 1])
     k_ref = s.reference[1]
     gap = aw.example.band_errors(s.model.frequency_response(k_ref)[:, 1, 1],
