@@ -5,9 +5,12 @@
     data = aero_data(wing, modes, n_markov=4)          # AeroData: A2, A1, A0, Markov, -int Phi
     res = lattice_result(wing, modes, n_markov=4)      # LatticeResult: res.data, res.t, res.phi, errors, lattice
     Q_st = steady(wing, modes)                         # A0 + int Phi dt, Eqs. (A6)-(A7)
-    A = harmonic(wing, modes, k)                       # (len(k), m, m), the "vortex method"
+    A = harmonic(wing, modes, k)                       # (len(k), m, m), the "vortex method" (continuous time)
+    A_d = harmonic(wing, modes, k, method="discrete")  # the discrete-time scheme's own harmonic solution
 """
 
+from .extrapolation import GridFit, grid_extrapolation
+from .harmonic import METHODS as _METHODS
 from .harmonic import harmonic
 from .lattice import Airfoil, RectangularWing
 from .march import indicial_response, motion_response, ring_history, time_response
@@ -15,7 +18,12 @@ from .markov import LatticeResult, aero_data, derivatives_at_zero, lattice_resul
 from .solver import Operators
 from .steady import steady, steady_pressure
 
-__all__ = ["Airfoil", "RectangularWing", "Operators", "LatticeResult", "aero_data", "derivatives_at_zero", "harmonic",
-           "lattice_result",
-           "indicial_response", "motion_response", "richardson", "ring_history", "steady", "steady_pressure",
-           "time_response"]
+
+def harmonic_methods() -> tuple:
+    """The names `harmonic` accepts for `method`; the first is the default."""
+    return _METHODS
+
+
+__all__ = ["Airfoil", "GridFit", "RectangularWing", "Operators", "LatticeResult", "aero_data", "derivatives_at_zero",
+           "grid_extrapolation", "harmonic", "harmonic_methods", "indicial_response", "lattice_result",
+           "motion_response", "richardson", "ring_history", "steady", "steady_pressure", "time_response"]
