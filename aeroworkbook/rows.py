@@ -16,8 +16,6 @@ of the paper's discretization.
 
 from __future__ import annotations
 
-import warnings
-
 import numpy as np
 
 __all__ = ["FIT_GRIDS", "paper_response", "lattice_response", "lattice_extrapolated", "comparison",
@@ -40,11 +38,8 @@ def paper_response(k, p: int = 2, static: bool = True) -> np.ndarray:
     """A(k) of the model of order m p built from the printed Table 1 (default: p = 2, static condition)."""
     from . import paper
     from .model import build_model
-    from .realization import IllConditionedWarning
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", IllConditionedWarning)       # Table 1's builds are; notebook 03
-        return build_model(paper.table1(), p, static).frequency_response(k)
+    return build_model(paper.table1(), p, static).frequency_response(k)   # ill-conditioned: warned once
 
 
 def lattice_response(k, grid=(20, 30), load_point: float = 0.0) -> np.ndarray:
