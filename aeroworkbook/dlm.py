@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["panel_grid", "generalized_forces", "reference", "DATA_FILE", "available"]
+__all__ = ["panel_grid", "generalized_forces", "forces_on_grid", "reference", "DATA_FILE", "available"]
 
 DATA_FILE = Path(__file__).with_name("data") / "dlm_reference.json"
 
@@ -71,6 +71,13 @@ def generalized_forces(k, modes, nc: int, ns: int, chord: float = 2.0, semispan:
     O((2 nc ns)^2) memory and time per frequency (about 15 s for 800 panels, 20 x 20, on two
     cores; the quartic kernel takes about twice as long).
     """
+    return forces_on_grid(panel_grid(nc, ns, chord, semispan), modes, k, method)
+
+
+def forces_on_grid(grid: dict, modes, k, method: str = "parabolic") -> np.ndarray:
+    """A(k), (len(k), m, m), on any PanelAero aerogrid mirrored about y = 0 (panels left to right):
+    Z_i at the load points of the panels with y > 0 times Delta C_p,j = Q_jj w_j, w_j = -(dZ_j/dx +
+    jk Z_j) at the collocation points, modes evaluated at |y| (used by `aeroworkbook.planform` too)."""
     if not available():
         raise ImportError("the DLM reference needs PanelAero: pip install 'aeroworkbook[dlm]'")
     import logging
@@ -87,7 +94,6 @@ def generalized_forces(k, modes, nc: int, ns: int, chord: float = 2.0, semispan:
         raise ValueError(f"reduced frequencies must be finite and >= 0; got {k}")
     if method not in ("parabolic", "quartic"):
         raise ValueError(f"method must be 'parabolic' or 'quartic'; got {method!r}")
-    grid = panel_grid(nc, ns, chord, semispan)
     xj, yj = grid["offset_j"][:, 0], np.abs(grid["offset_j"][:, 1])
     xl, yl = grid["offset_l"][:, 0], np.abs(grid["offset_l"][:, 1])
     Zj, Zxj = (np.stack(z, axis=1) for z in zip(*(mo.evaluate(xj, yj) for mo in modes)))

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from conftest import quiet_build
 
+import aeroworkbook as aw
 from aeroworkbook import asymptotic, theodorsen
 from aeroworkbook.gaf import GAFTable
 from aeroworkbook.model import FiniteStateModel
@@ -215,3 +216,37 @@ def test_what_the_frequency_route_needs(table1, k_max, noise, low, high):
     A = A * (1 + noise * (rng.normal(size=A.shape) + 1j * rng.normal(size=A.shape)))
     n = asymptotic.fit(k, A, n_markov=6, max_error=1e9).supported(0.1)
     assert low <= n <= high, n
+
+
+@pytest.fixture(scope="module")
+def lattice_route():
+    """The lattice's continuous-time A(k) (vlm.harmonic, k = 0 .. 40) and its time route, 20 x 30 grid."""
+    wing = aw.vlm.RectangularWing(nc=20, ns=30)
+    modes = aw.modes.paper_modes()
+    k = np.concatenate([[0.0], np.linspace(0.1, 40.0, 400)])
+    time_route = aw.vlm.aero_data(wing, modes, n_markov=4)
+    return k, aw.vlm.harmonic(wing, modes, k), time_route
+
+
+def test_lattice_frequency_route_against_time_route(lattice_route):
+    # Our lattice's continuous-time A(k) against the time route on the same lattice.  That A(k)
+    # is built from the lattice's kernel with the time route's A2, A1, A0 and Phi(0) .. Phi'''(0+)
+    # near t = 0, so the frequency route should return them: what it can return measures how
+    # precise the table is at high k.  Measured on 20 x 30 (and alike on 16 x 24 and 28 x 42):
+    # A2 2e-8, A1 2e-7, A0 9e-5, Phi(0) 1.7e-2 relative; Phi'(0+) and beyond are off by 85 % and
+    # more, because the memory part of this A(k) departs from the series (25) by about 1 % at
+    # k = 10-20 (1e-6 of |A|): what the README's study says leaves one Markov parameter at best.
+    # The fit's error estimates say so (they exceed the true errors).
+    k, A, time_route = lattice_route
+    r = asymptotic.fit(k, A, n_markov=4, max_error=1e9)
+    ref = [time_route.A2, time_route.A1, time_route.A0] + list(time_route.markov)
+    errors = [rel(a, b) for a, b in zip(coefficients(r.data), ref)]
+    assert errors[0] < 1e-6 and errors[1] < 1e-5 and errors[2] < 1e-3 and errors[3] < 0.05, errors
+    assert min(errors[4:]) > 0.1, errors
+    for name, e in zip(r.relative_error, errors):
+        assert e <= r.relative_error[name], (name, e, r.relative_error[name])
+    assert r.supported(0.1) == 0 and r.supported(0.5) == 1
+    with pytest.raises(ValueError, match="supports 0"):
+        asymptotic.fit(k, A, n_markov=2)
+    # A(0) of this table is the horseshoe solution: -int Phi is the time route's.
+    assert rel(r.data.minus_int_phi - r.data.A0, time_route.minus_int_phi - time_route.A0) < 1e-12

@@ -1,0 +1,206 @@
+"""Any trapezoidal planform through the Doublet Lattice Method: A(k) of Eq. (21) for your own wing.
+
+    wing  = TrapezoidalWing(root_chord=2.0, semispan=6.0, taper=0.5, sweep=30.0)
+    flap  = control_surface(wing, hinge=0.75, inboard=3.6, outboard=6.0)
+    table = generalized_forces(wing, [bending, torsion, flap], k, nc=10, ns=15)   # a GAFTable
+
+The wing in the paper's normalisation: lengths by the reference length b (the root semichord
+when root_chord = 2), x downstream (the root's leading edge at x = -root_chord / 2), y spanwise
+from the root (a wall, a reflection plane, as in the paper's example: the aerodynamic planform is
+mirrored to the full span).  A straight leading edge swept back by `sweep` degrees, a straight
+trailing edge, chord c(y) = root_chord (1 - (1 - taper) y / semispan).
+
+The panels follow the planform: nc chordwise strips of equal chord fraction and ns spanwise
+strips of equal width per semispan, with grid lines on the hinge and the inboard and outboard
+edges of a control surface when one is named, so that no panel straddles a discontinuity of
+a mode.  The DLM is PanelAero's at Mach 0 (the optional extra `[dlm]`), in the normalisation of
+`aeroworkbook.dlm`: A_ij = sum over the semispan's panels of Z_i(quarter chord) Delta C_p,j dA,
+with Delta C_p,j = Q_jj w_j and the normalwash w_j = -(dZ_j/dx + jk Z_j) at three-quarter chord.
+Results are cached on disk like the lattice's (keyed by the wing, the grid, the modes evaluated
+on the panels, k, the kernel, PanelAero's version and this module's source).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .gaf import GAFTable
+from .modes import Mode
+from .validation import integer, number, positive
+
+__all__ = ["TrapezoidalWing", "ControlSurface", "control_surface", "panel_grid", "generalized_forces"]
+
+
+@dataclass(frozen=True)
+class TrapezoidalWing:
+    """A straight-tapered, swept wing with a reflection plane at its root (lengths by b)."""
+
+    root_chord: float = 2.0
+    semispan: float = 6.0
+    taper: float = 1.0
+    sweep: float = 0.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "root_chord", positive("root_chord", self.root_chord))
+        object.__setattr__(self, "semispan", positive("semispan", self.semispan))
+        taper = positive("taper", self.taper)
+        if taper > 1:
+            raise ValueError(f"taper (tip chord / root chord) must be in (0, 1]; got {self.taper!r}")
+        object.__setattr__(self, "taper", taper)
+        sweep = number("sweep", self.sweep)
+        if not -60.0 <= sweep <= 60.0:
+            raise ValueError(f"sweep (leading edge, degrees) must be within +-60; got {self.sweep!r}")
+        object.__setattr__(self, "sweep", sweep)
+
+    def leading_edge(self, y):
+        """x of the leading edge at span station y (|y| on the mirrored half)."""
+        return -self.root_chord / 2 + np.abs(np.asarray(y, dtype=float)) * math.tan(math.radians(self.sweep))
+
+    def chord(self, y):
+        """Local chord c(y)."""
+        return self.root_chord * (1 - (1 - self.taper) * np.abs(np.asarray(y, dtype=float)) / self.semispan)
+
+    def chord_fraction(self, x, y):
+        """(x - x_le(y)) / c(y): 0 at the leading edge, 1 at the trailing edge."""
+        return (np.asarray(x, dtype=float) - self.leading_edge(y)) / self.chord(y)
+
+    @property
+    def area(self) -> float:
+        """Area of the semispan (the full wing has twice this)."""
+        return self.semispan * self.root_chord * (1 + self.taper) / 2
+
+    @property
+    def aspect_ratio(self) -> float:
+        """(2 semispan)^2 / (2 area) of the mirrored wing."""
+        return 2 * self.semispan**2 / self.area
+
+    def contains(self, x, y):
+        """True at the points (x, y) on the semispan's planform."""
+        f = self.chord_fraction(x, y)
+        y = np.asarray(y, dtype=float)
+        return (f >= 0) & (f <= 1) & (y >= 0) & (y <= self.semispan)
+
+
+@dataclass(frozen=True)
+class ControlSurface(Mode):
+    """A Mode that is a trailing-edge flap: the panel grid puts lines on its hinge and span edges."""
+
+    hinge: float = 0.6
+    inboard: float = 0.0
+    outboard: float = 0.0
+
+
+def control_surface(wing: TrapezoidalWing, hinge: float = 0.6, inboard: float = 3.6, outboard: float | None = None,
+                    name: str = "control") -> ControlSurface:
+    """A trailing-edge flap hinged at the chord fraction `hinge`, between the span stations inboard
+    and outboard (the tip by default): Z = -(x - x_h(y)) behind the hinge line x_h(y), trailing
+    edge down for q > 0 like the paper's control mode (Eq. 30), zero elsewhere."""
+    if not isinstance(wing, TrapezoidalWing):
+        raise TypeError(f"wing must be a TrapezoidalWing; got {type(wing).__name__}")
+    hinge = positive("hinge", hinge)
+    if hinge >= 1:
+        raise ValueError(f"hinge must be a chord fraction in (0, 1); got {hinge!r}")
+    outboard = wing.semispan if outboard is None else number("outboard", outboard)
+    inboard = number("inboard", inboard)
+    if not (0 <= inboard < outboard <= wing.semispan):
+        raise ValueError(f"the flap needs 0 <= inboard < outboard <= semispan ({wing.semispan:g}); "
+                         f"got inboard = {inboard!r}, outboard = {outboard!r}")
+
+    def on_flap(x, y):
+        y = np.asarray(y, dtype=float)
+        f = wing.chord_fraction(x, y)
+        return (f >= hinge) & (f <= 1.0) & (y >= inboard) & (y <= outboard)
+
+    def Z(x, y):
+        xh = wing.leading_edge(y) + hinge * wing.chord(y)
+        return np.where(on_flap(x, y), -(np.asarray(x, dtype=float) - xh), 0.0)
+
+    return ControlSurface(name, Z, lambda x, y: np.where(on_flap(x, y), -1.0, 0.0), hinge, inboard, outboard)
+
+
+def _stations(edges, n: int) -> np.ndarray:
+    """n intervals over [edges[0], edges[-1]] with the inner edges as grid lines (at least one per part)."""
+    edges = np.unique(np.asarray(edges, dtype=float))
+    length = edges[-1] - edges[0]
+    parts = np.diff(edges)
+    counts = np.maximum(1, np.round(n * parts / length).astype(int))
+    return np.unique(np.concatenate([np.linspace(a, b, c + 1) for a, b, c in zip(edges[:-1], edges[1:], counts)]))
+
+
+def panel_grid(wing: TrapezoidalWing, nc: int, ns: int, hinge=None, span_lines=()) -> dict:
+    """PanelAero's aerogrid of the mirrored wing: about nc x 2 ns panels, left to right, with chordwise
+    grid lines at the chord fraction `hinge` and spanwise ones at `span_lines` (kept on the grid)."""
+    nc, ns = integer("nc", nc, minimum=1), integer("ns", ns, minimum=1)
+    fractions = _stations([0.0, 1.0] + ([] if hinge is None else [hinge]), nc)
+    half = _stations([0.0, wing.semispan] + [s for s in span_lines if 0 < s < wing.semispan], ns)
+    y = np.concatenate([-half[::-1], half[1:]])                   # stations left to right
+    y0, y1 = y[:-1], y[1:]
+    f0, f1 = fractions[:-1], fractions[1:]
+    F0, Y0 = np.meshgrid(f0, y0, indexing="ij")
+    F1, Y1 = np.meshgrid(f1, y1, indexing="ij")
+    df, ym = F1 - F0, 0.5 * (Y0 + Y1)
+
+    def x_at(f, yy):
+        return wing.leading_edge(yy) + f * wing.chord(yy)
+
+    def points(x, yy):
+        return np.stack([x.ravel(), yy.ravel(), np.zeros(x.size)], axis=1)
+
+    n = F0.size
+    area = df * 0.5 * (wing.chord(Y0) + wing.chord(Y1)) * (Y1 - Y0)
+    return {"offset_j": points(x_at(F0 + 0.75 * df, ym), ym), "offset_k": points(x_at(F0 + 0.5 * df, ym), ym),
+            "offset_l": points(x_at(F0 + 0.25 * df, ym), ym),
+            "offset_P1": points(x_at(F0 + 0.25 * df, Y0), Y0), "offset_P3": points(x_at(F0 + 0.25 * df, Y1), Y1),
+            "N": np.tile([0.0, 0.0, 1.0], (n, 1)), "A": area.ravel(), "l": (df * wing.chord(ym)).ravel(), "n": n}
+
+
+def generalized_forces(wing: TrapezoidalWing, modes, k, nc: int = 10, ns: int = 15, method: str = "parabolic",
+                       cache: bool = True) -> GAFTable:
+    """A(k) of Eq. (21) of the wing and modes by PanelAero's DLM at Mach 0, as a GAFTable.
+
+    Grid lines follow the hinge and span edges of any `control_surface` among the modes.  Cost per
+    frequency about O((2 nc ns)^2): seconds for 300 panels, some 15 s for 800 (parabolic kernel).
+    """
+    from .dlm import available
+
+    if not isinstance(wing, TrapezoidalWing):
+        raise TypeError(f"wing must be a TrapezoidalWing; got {type(wing).__name__}")
+    if not available():
+        raise ImportError("the DLM needs PanelAero: pip install 'aeroworkbook[dlm]'")
+    modes = list(modes)
+    flaps = [mo for mo in modes if isinstance(mo, ControlSurface)]
+    hinge = flaps[0].hinge if flaps else None
+    span_lines = sorted({s for mo in flaps for s in (mo.inboard, mo.outboard)})
+    grid = panel_grid(wing, nc, ns, hinge=hinge, span_lines=span_lines)
+    k = np.atleast_1d(np.asarray(k, dtype=float))
+
+    def compute():
+        from .dlm import forces_on_grid
+
+        return {"A": forces_on_grid(grid, modes, k, method)}
+
+    if cache:
+        from importlib import metadata
+
+        from .vlm.cache import cached
+
+        h = hashlib.sha256(Path(__file__).read_bytes())
+        for mode in modes:
+            h.update(mode.name.encode())
+            for pts in (grid["offset_j"], grid["offset_l"]):
+                for arr in mode.evaluate(pts[:, 0], np.abs(pts[:, 1])):
+                    h.update(np.ascontiguousarray(arr, dtype=float).tobytes())
+        key = {"wing": [wing.root_chord, wing.semispan, wing.taper, wing.sweep], "grid": [nc, ns, hinge, span_lines],
+               "method": method, "modes": h.hexdigest(), "panelaero": metadata.version("PanelAero"),
+               "k": hashlib.sha256(np.ascontiguousarray(k).tobytes()).hexdigest()}
+        A = cached("dlm_planform", key, compute)["A"]
+    else:
+        A = compute()["A"]
+    return GAFTable(k, A, mode_names=tuple(mo.name for mo in modes), reference_length=1.0,
+                    provenance={"code": f"PanelAero DLM ({method} kernel), Mach 0",
+                                "wing": f"{wing}", "grid": f"{grid['n']} panels, nc = {nc}, ns = {ns} per semispan"})
