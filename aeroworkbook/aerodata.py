@@ -112,13 +112,7 @@ class AeroData:
         mip = None
         if self.minus_int_phi is not None:
             mip = _as_matrix("minus_int_phi", self.minus_int_phi, m)
-        if not isinstance(self.mode_names, (tuple, list)):
-            raise ValueError(f"mode_names must be a sequence of {m} names; got {_v.show(self.mode_names)}")
-        names = tuple(self.mode_names) if len(self.mode_names) else tuple(f"mode {i + 1}" for i in range(m))
-        if len(names) != m:
-            raise ValueError(f"mode_names must name all {m} modes; got {len(names)}: {_v.show(names)}")
-        if not all(isinstance(n, str) for n in names):
-            raise ValueError(f"mode_names must be strings; got {_v.show(names)}")
+        names = _v.mode_names(self.mode_names, m)
         if not isinstance(self.source, str):
             raise ValueError(f"source must be a string; got {_v.show(self.source)}")
         prec = _v.number("precision", self.precision)

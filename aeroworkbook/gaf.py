@@ -34,6 +34,8 @@ from pathlib import Path
 
 import numpy as np
 
+from . import validation as _v
+
 __all__ = ["GAFTable", "read", "write", "SCHEMA"]
 
 #: Identifies the file format and its version.
@@ -110,13 +112,7 @@ class GAFTable:
         k = _check_k(self.k)
         A = _check_A(self.A, k.size)
         m = A.shape[1]
-        if isinstance(self.mode_names, str):
-            raise TypeError(f"mode_names must be a sequence of {m} names; got the string {self.mode_names!r}")
-        names = tuple(self.mode_names) if len(self.mode_names) else tuple(f"mode {i + 1}" for i in range(m))
-        if len(names) != m:
-            raise ValueError(f"mode_names must name all {m} modes of A; got {len(names)}: {names}")
-        if not all(isinstance(n, str) for n in names):
-            raise TypeError(f"mode_names must be strings; got {names}")
+        names = _v.mode_names(self.mode_names, m, "modes of A")
         try:
             b = float(self.reference_length)
         except (TypeError, ValueError):

@@ -20,7 +20,7 @@ import os
 import numpy as np
 
 __all__ = ["MEMORY_LIMIT_GIB", "memory_limit_gib", "check_memory", "WORK_LIMIT_FLOPS", "check_work", "integer",
-           "flag", "number", "positive", "real_array", "real_vector", "show"]
+           "flag", "number", "positive", "real_array", "real_vector", "mode_names", "show"]
 
 #: Default limit, in GiB, on the arrays one call may allocate (see the module docstring).
 MEMORY_LIMIT_GIB = 2.0
@@ -148,3 +148,18 @@ def real_vector(name: str, value) -> np.ndarray:
     if a.ndim != 1:
         raise ValueError(f"{name} must be a scalar or a 1-D array; got shape {a.shape}")
     return a
+
+
+def mode_names(value, m: int, what: str = "modes") -> tuple:
+    """The names of m modes as a tuple of strings ("mode 1", ... for an empty sequence).
+
+    TypeError for a single string (it is not m names) or for names that are not strings; ValueError
+    for the wrong number of names."""
+    if isinstance(value, str) or not isinstance(value, (tuple, list)):
+        raise TypeError(f"mode_names must be a sequence of {m} names; got {show(value)}")
+    names = tuple(value) if len(value) else tuple(f"mode {i + 1}" for i in range(m))
+    if len(names) != m:
+        raise ValueError(f"mode_names must name all {m} {what}; got {len(names)}: {show(names)}")
+    if not all(isinstance(n, str) for n in names):
+        raise TypeError(f"mode_names must be strings; got {show(names)}")
+    return names
