@@ -17,6 +17,7 @@ dependencies:
   - nbclient==0.11.0
   - nbval==0.11.0
   - pytest==9.2.0
+  - hypothesis==6.170.15
   - ruff==0.17.7
   - voila==0.5.13
   - playwright==1.66.0

@@ -69,8 +69,11 @@ class ERAModel(StateSpaceModel):
 
 
 def _check(k, A):
-    k = np.asarray(k, dtype=float)
-    A = np.asarray(A, dtype=complex)
+    k = _v.real_array("k", k)
+    A = np.asarray(A)
+    if A.dtype.kind not in "biufc" or not np.all(np.isfinite(A)):
+        raise ValueError(f"A must be a finite (complex) array (K, m, m); got {_v.show(A)}")
+    A = A.astype(complex)
     if k.ndim != 1 or A.ndim != 3 or A.shape[0] != k.size or A.shape[1] != A.shape[2]:
         raise ValueError(f"need k (K,) and A (K, m, m); got {k.shape} and {A.shape}")
     if not np.all(np.isfinite(k)) or np.any(k < 0):
@@ -79,8 +82,8 @@ def _check(k, A):
 
 
 def _lags(lags):
-    lags = np.atleast_1d(np.asarray(lags, dtype=float))
-    if lags.size < 1 or np.any(lags <= 0) or not np.all(np.isfinite(lags)):
+    lags = np.atleast_1d(_v.real_array("lags", lags))
+    if lags.ndim != 1 or lags.size < 1 or np.any(lags <= 0) or not np.all(np.isfinite(lags)):
         raise ValueError(f"lags must be positive numbers (the poles are -lags); got {lags}")
     return lags
 
@@ -116,9 +119,14 @@ def roger(k, A, lags, weights=None) -> RationalApproximation:
                                             "weights": "uniform" if weights is None else "given"})
 
 
+#: More alternating least-squares sweeps than this never change the fit (60 is the default).
+MAX_ITERATIONS = 10_000
+
+
 def minimum_state(k, A, lags, iterations: int = 60, weights=None, seed: int = 0) -> RationalApproximation:
     """Karpel's minimum-state approximation with N = len(lags) states, by alternating least squares."""
     k, A = _check(k, A)
+    iterations = _v.integer("iterations", iterations, minimum=1, maximum=MAX_ITERATIONS)
     lags = _lags(lags)
     m = A.shape[1]
     N = lags.size

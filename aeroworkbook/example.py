@@ -13,15 +13,14 @@ The notebooks, the explorer and the command line (`aeroworkbook.reproduce`) all 
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import paper
+from . import paper, validation
 from .aerodata import AeroData
 from .model import build_model
-from .realization import IllConditionedWarning, max_order
+from .realization import max_order
 from .rounding import match_poles
 
 __all__ = ["GRID", "GRIDS", "N_MARKOV", "wing", "modes", "lattice", "data", "models", "reference",
@@ -131,12 +130,10 @@ def models(data) -> dict:
     if not isinstance(data, AeroData):
         raise ValueError(f"data must be an AeroData; got {type(data).__name__}")
     out = {}
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", IllConditionedWarning)
-        for label, p, static in MODEL_SPECS:
-            if p > max_order(data.n_markov, static) or (static and data.minus_int_phi is None):
-                continue
-            out[label] = build_model(data, p, static)
+    for label, p, static in MODEL_SPECS:
+        if p > max_order(data.n_markov, static) or (static and data.minus_int_phi is None):
+            continue
+        out[label] = build_model(data, p, static)      # ill-conditioning: warned once per data set
     return out
 
 
@@ -230,7 +227,10 @@ def band_errors(A_model, A_ref, k, bands=BANDS) -> dict:
     largest |A_ref| keeps the number meaningful where an element passes near zero (A_11 vanishes at
     k = 0: the bending mode has no steady force).
     """
-    k = np.asarray(k, dtype=float)
+    k = validation.real_vector("k", k)
+    A_model, A_ref = np.asarray(A_model), np.asarray(A_ref)
+    if A_model.shape != k.shape or A_ref.shape != k.shape:
+        raise ValueError(f"A_model and A_ref need one value per k ({k.size}); got {A_model.shape}, {A_ref.shape}")
     out = {}
     for name, lo, hi in bands:
         sel = (k > lo) & (k <= hi) if lo > 0 else (k <= hi)
@@ -271,6 +271,8 @@ def error_table_text(rows) -> str:
 
 def format_complex(re, im, digits: int = 4) -> str:
     """a + bj as text with `digits` significant digits; a real number (b = 0) without the j."""
+    digits = validation.integer("digits", digits, minimum=1, maximum=17)
+    re, im = validation.number("re", re), validation.number("im", im)
     if im == 0:
         return f"{re:.{digits}g}"
     return f"{re:.{digits}g} {'+' if im > 0 else '-'} {abs(im):.{digits}g}j"
@@ -331,10 +333,8 @@ def table2_rows(data=None, source: str = "printed Table 1") -> list:
     data = paper.table1() if data is None else data
     rows = []
     for key, printed in paper.table2().items():
-        with warnings.catch_warnings():
-            # Every Table 1 build is ill-conditioned; the notebook explains it, the CSV records it.
-            warnings.simplefilter("ignore", IllConditionedWarning)
-            model = build_model(data, printed.p, printed.static)
+        # Every Table 1 build is ill-conditioned: warned once per data set; the notebook explains it.
+        model = build_model(data, printed.p, printed.static)
         poles = model.poles()
         matched = match_poles(poles, printed.poles())
         for i, (lam, ref) in enumerate(zip(poles, matched)):

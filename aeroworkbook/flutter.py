@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import validation as _v
 from .aeroelastic import state_matrix
 from .model import AeroModel, build_model
 from .theodorsen import airfoil_A, airfoil_aero_data
@@ -43,18 +44,21 @@ class ModalSystem:
     """M q'' + K q = nu U^2 f in tau = omega_ref t; M may be coupled, K is in omega_ref units."""
 
     def __init__(self, M, K, nu: float):
-        M = np.asarray(M, dtype=float)
-        K = np.asarray(K, dtype=float)
-        if M.ndim != 2 or M.shape != K.shape or M.shape[0] != M.shape[1]:
+        M = _v.real_array("M", M)
+        K = _v.real_array("K", K)
+        if M.ndim != 2 or M.shape != K.shape or M.shape[0] != M.shape[1] or M.shape[0] == 0:
             raise ValueError(f"M and K must be square and alike; got {M.shape} and {K.shape}")
         if np.any(np.linalg.eigvalsh(0.5 * (M + M.T)) <= 0):
-            raise ValueError("the mass matrix must be positive definite")
-        if not (np.isfinite(nu) and nu > 0):
-            raise ValueError(f"nu must be a positive mass ratio; got {nu!r}")
+            raise ValueError("the mass matrix M must be positive definite")
+        nu = _v.positive("nu", nu)
         self.M, self.K, self.nu = M, K, float(nu)
 
     def pk_roots(self, U: float, A_of_k, tol: float = 1e-10, max_iter: int = 200) -> np.ndarray:
         """The m aeroelastic roots p (Im p >= 0) at speed U by the p-k iteration, k = Im(p) / U."""
+        U = _v.positive("U", U)
+        if not callable(A_of_k):
+            raise ValueError(f"A_of_k must be a function k -> A(k); got {_v.show(A_of_k)}")
+        max_iter = _v.integer("max_iter", max_iter, minimum=1)
         Minv = np.linalg.inv(self.M)
         w0 = np.sort(np.sqrt(np.abs(np.linalg.eigvals(Minv @ self.K).real)))
         roots = []
@@ -109,9 +113,8 @@ class TypicalSection(ModalSystem):
     """
 
     def __init__(self, a: float, e: float, mu: float, r2: float, sigma: float):
-        for name, val in (("a", a), ("e", e), ("mu", mu), ("r2", r2), ("sigma", sigma)):
-            if not np.isfinite(val):
-                raise ValueError(f"{name} must be finite; got {val!r}")
+        a, e, mu, r2, sigma = (_v.number(name, val) for name, val in
+                               (("a", a), ("e", e), ("mu", mu), ("r2", r2), ("sigma", sigma)))
         if mu <= 0 or r2 <= 0 or sigma <= 0:
             raise ValueError(f"mu, r2 and sigma must be positive; got mu={mu}, r2={r2}, sigma={sigma}")
         if not -1 <= a <= 1:
@@ -138,6 +141,13 @@ class TypicalSection(ModalSystem):
         three-quarter chord), so S0 is singular, the paper's footnote case: the SVD realization
         keeps its numerical rank, p augmented states in all.
         """
+        from .realization import check_order
+        from .theodorsen import MAX_SERIES
+
+        p = check_order(p)
+        if p > (MAX_SERIES - 2) // 2:
+            raise ValueError(f"p must be at most {(MAX_SERIES - 2) // 2} (the exact series of C(k) holds "
+                             f"{MAX_SERIES} terms); got {p}")
         return build_model(airfoil_aero_data(self.a, max(2 * p, 1)), p, static, method="svd")
 
 
@@ -150,7 +160,13 @@ def _check_model(model, m: int) -> None:
         raise ValueError(f"the model has {model.m} coordinates and the structure {m}")
 
 
+#: The largest speed scan that a flutter search accepts (each point is an eigenvalue problem).
+MAX_SCAN = 100_000
+
+
 def _boundary(roots_of_U, U_max, n_scan, method) -> FlutterPoint:
+    U_max = _v.positive("U_max", U_max)
+    n_scan = _v.integer("n_scan", n_scan, minimum=2, maximum=MAX_SCAN)
     Us = np.linspace(U_max / n_scan, U_max, n_scan)
     growth = np.array([np.max(roots_of_U(U).real) for U in Us])
     crossing = np.flatnonzero((growth[:-1] < 0) & (growth[1:] >= 0))
@@ -172,8 +188,10 @@ def _boundary(roots_of_U, U_max, n_scan, method) -> FlutterPoint:
 def interpolate_A(k_grid, A):
     """A function k -> A(k), interpolating tabulated A (len(k_grid), m, m) linearly in log k
     (real and imaginary parts), for p-k with a harmonic "vortex method" A(k)."""
-    k_grid = np.asarray(k_grid, dtype=float)
+    k_grid = _v.real_array("k_grid", k_grid)
     A = np.asarray(A)
+    if A.dtype.kind not in "biufc" or not np.all(np.isfinite(A)):
+        raise ValueError(f"A must be a finite array of (complex) numbers; got {_v.show(A)}")
     if k_grid.ndim != 1 or A.shape[0] != k_grid.size or np.any(np.diff(k_grid) <= 0) or k_grid[0] <= 0:
         raise ValueError("k_grid must be increasing and positive, with one A(k) per value")
     logk = np.log(k_grid)

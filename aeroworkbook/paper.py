@@ -153,10 +153,13 @@ def _table2() -> dict:
                 h.append(np.conj(h_i))
         F, G, H = _real_triplet(lam_p, g_p, h_p)
         t1 = table1()
+        lam, g, h = np.array(lam), np.array(g), np.array(h).T
+        for a in (lam, g, h):
+            a.setflags(write=False)      # the printed table is shared by every call: read-only
         out[key] = PrintedTriplet(A2=np.array(t1.A2), A1=np.array(t1.A1), A0=np.array(t1.A0), F=F, G=G, H=H,
                                   mode_names=t1.mode_names, source=f"Miyazawa & Washizu (1983), Table {key} (printed)",
                                   key=key, caption=f"Table {key}: {caption}", p=p, static=static,
-                                  lam=np.array(lam), g=np.array(g), h=np.array(h).T)
+                                  lam=lam, g=g, h=h)
     return out
 
 

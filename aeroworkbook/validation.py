@@ -19,11 +19,11 @@ import os
 
 import numpy as np
 
-__all__ = ["MEMORY_LIMIT_GIB", "memory_limit_gib", "check_memory", "integer", "flag", "number",
-           "positive", "real_array", "real_vector", "show"]
+__all__ = ["MEMORY_LIMIT_GIB", "memory_limit_gib", "check_memory", "WORK_LIMIT_FLOPS", "check_work", "integer",
+           "flag", "number", "positive", "real_array", "real_vector", "mode_names", "show"]
 
 #: Default limit, in GiB, on the arrays one call may allocate (see the module docstring).
-MEMORY_LIMIT_GIB = 4.0
+MEMORY_LIMIT_GIB = 2.0
 
 
 def show(value, limit: int = 60) -> str:
@@ -55,6 +55,17 @@ def check_memory(n_bytes: float, what: str, advice: str) -> None:
         raise ValueError(
             f"{what} would need about {n_bytes / 2**30:.3g} GiB, above the limit of {limit:g} GiB: {advice} "
             "(or raise the limit with AEROWORKBOOK_MEMORY_LIMIT_GIB)")
+
+
+#: Floating-point operations one call may take (about ten minutes on a laptop core) before it is refused.
+WORK_LIMIT_FLOPS = 1e12
+
+
+def check_work(flops: float, what: str, advice: str) -> None:
+    """ValueError if `what` would take more than WORK_LIMIT_FLOPS operations: a refusal, never a hang."""
+    if flops > WORK_LIMIT_FLOPS:
+        raise ValueError(f"{what} would take about {flops:.2g} floating-point operations (hours at this size): "
+                         f"{advice}")
 
 
 def integer(name: str, value, minimum: int | None = None, maximum: int | None = None) -> int:
@@ -97,9 +108,12 @@ def number(name: str, value) -> float:
 
 def positive(name: str, value) -> float:
     """A finite number > 0."""
-    v = number(name, value)
+    try:
+        v = number(name, value)
+    except ValueError:
+        raise ValueError(f"{name} must be a positive, finite number; got {show(value)}") from None
     if v <= 0:
-        raise ValueError(f"{name} must be positive; got {show(value)}")
+        raise ValueError(f"{name} must be a positive, finite number; got {show(value)}")
     return v
 
 
@@ -134,3 +148,18 @@ def real_vector(name: str, value) -> np.ndarray:
     if a.ndim != 1:
         raise ValueError(f"{name} must be a scalar or a 1-D array; got shape {a.shape}")
     return a
+
+
+def mode_names(value, m: int, what: str = "modes") -> tuple:
+    """The names of m modes as a tuple of strings ("mode 1", ... for an empty sequence).
+
+    TypeError for a single string (it is not m names) or for names that are not strings; ValueError
+    for the wrong number of names."""
+    if isinstance(value, str) or not isinstance(value, (tuple, list)):
+        raise TypeError(f"mode_names must be a sequence of {m} names; got {show(value)}")
+    names = tuple(value) if len(value) else tuple(f"mode {i + 1}" for i in range(m))
+    if len(names) != m:
+        raise ValueError(f"mode_names must name all {m} {what}; got {len(names)}: {show(names)}")
+    if not all(isinstance(n, str) for n in names):
+        raise TypeError(f"mode_names must be strings; got {show(names)}")
+    return names

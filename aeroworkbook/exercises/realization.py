@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import warnings
-
 import numpy as np
 
 from .checking import Array, Exercise, PoleSet, WholeNumber
@@ -19,13 +17,13 @@ def table1():
 
 
 def build_quietly(data, p, static=False):
-    """build_model without the conditioning warning, which the notebooks teach where it belongs."""
+    """build_model for checking an answer: the data's conditioning counts as reported (no warning),
+    because the notebooks display it where they teach it (`realization.conditioning`)."""
     from ..model import build_model
-    from ..realization import IllConditionedWarning
+    from ..realization import conditioning
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", IllConditionedWarning)
-        return build_model(data, p, static)
+    conditioning(data, p, static)
+    return build_model(data, p, static)
 
 
 def table1_model(p, static=False):

@@ -26,9 +26,12 @@ def derivatives_at_zero(t, y, n_derivs: int, windows=WINDOWS):
     over the admissible fits and half their range.  ValueError if fewer than two fits have the
     samples they need (a grid too coarse for the window) or if n_derivs is too large for them.
     """
-    t = np.asarray(t, dtype=float)
-    y = np.asarray(y, dtype=float)
-    if t.ndim != 1 or y.shape[0] != t.size:
+    from .. import validation as _v
+
+    t = _v.real_array("t", t)
+    y = _v.real_array("y", y)
+    n_derivs = _v.integer("n_derivs", n_derivs, minimum=1, maximum=40)
+    if t.ndim != 1 or y.ndim < 1 or y.shape[0] != t.size:
         raise ValueError(f"t must be 1-D and y must have one row per sample; got {t.shape} and {y.shape}")
     flat = y.reshape(t.size, -1)
     estimates = []

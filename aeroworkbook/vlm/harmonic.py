@@ -30,7 +30,10 @@ import numpy as np
 from numpy.polynomial import legendre
 from scipy.special import spherical_jn
 
-from .lattice import Airfoil
+from .. import validation as _v
+from ..aerodata import K_MAX
+from ..modes import check_modes
+from .lattice import Airfoil, check_lattice
 from .solver import Operators
 
 __all__ = ["harmonic", "DEFAULT_WAKE_LENGTH", "METHODS", "impulse_responses", "memory_kernel"]
@@ -57,23 +60,31 @@ _PANEL_NODES = 8     # Gauss-Legendre nodes per panel: the degree-7 pieces exact
 
 
 def wake_rows(lattice, wake_length: float | None) -> int:
+    check_lattice(lattice)
     if wake_length is None:
         wake_length = DEFAULT_WAKE_LENGTH["2d" if isinstance(lattice, Airfoil) else "3d"]
-    if not (np.isfinite(wake_length) and wake_length > 0):
-        raise ValueError(f"wake_length must be a positive number of semichords; got {wake_length!r}")
-    return max(1, int(np.ceil(wake_length / lattice.dx)))
+    wake_length = _v.positive("wake_length", wake_length)
+    rows = wake_length / lattice.dx
+    _v.check_memory(8.0 * rows * lattice.ns * (lattice.ns + 4), f"a harmonic wake of {wake_length:g} semichords "
+                    f"({rows:.3g} rows)", "use a shorter wake_length (the default is 120 in 3-D, 400 in 2-D)")
+    return max(1, int(np.ceil(rows)))
 
 
 def _frequencies(k) -> np.ndarray:
-    k = np.atleast_1d(np.asarray(k, dtype=float))
-    if k.ndim != 1 or not np.all(np.isfinite(k)) or np.any(k < 0):
-        raise ValueError(f"reduced frequencies must be finite and >= 0; got {k}")
+    k = _v.real_vector("k (reduced frequencies)", k)
+    if np.any(k < 0) or np.any(k > K_MAX):
+        raise ValueError(f"k (reduced frequencies) must be finite and >= 0 (at most {K_MAX:g}); got {_v.show(k)}")
     return k
 
 
 def discrete_from_operators(ops: Operators, k) -> np.ndarray:
     """A(k) of the discrete-time scheme from prepared operators; see `harmonic`."""
     k = _frequencies(k)
+    _v.check_memory(16.0 * k.size * (2 * ops.rows + ops.C.shape[1] * ops.lattice.ns),
+                    f"the harmonic solution at {k.size} frequencies", "ask for fewer frequencies at once")
+    _v.check_work(8.0 * k.size * (ops.rows + ops.lattice.ns) * ops.C.shape[1] * ops.lattice.ns,
+                  f"the harmonic solution at {k.size} frequencies with {ops.rows} wake rows",
+                  "ask for fewer frequencies or a shorter wake_length")
     dt = ops.lattice.dx
     e, p1, p0 = ops.slice_te, ops.slice_p1, ops.slice_p0
     ns = ops.lattice.ns
@@ -279,7 +290,7 @@ def harmonic(lattice, modes, k, wake_length: float | None = None, ops: Operators
         return solve(ops, k)
     from .cache import cached, mode_fingerprint
 
-    modes = list(modes)
+    modes = check_modes(modes)
     rows = wake_rows(lattice, wake_length)
     k = _frequencies(k)
 

@@ -1,0 +1,265 @@
+"""Property-based tests (Hypothesis) over the public API.
+
+Bad inputs, generated (wrong types and shapes, NaN and infinity, negative, zero and huge sizes, complex
+where real is meant), give a ValueError or TypeError that names the parameter: never another exception,
+a NaN result or a hang.  Valid inputs keep the invariants of the method: the Markov parameters are matched
+(Eq. 17), the poles do not move when a mode changes units, the realization of a known stable system gives
+back its poles, a defective F (a repeated pole) is handled.
+
+Profiles: "ci" (the default: few examples, derandomized, well under a minute on two cores) and "long"
+(thousands of examples): HYPOTHESIS_PROFILE=long python -m pytest tests/test_properties.py -p no:nbval
+"""
+
+import math
+import os
+from datetime import timedelta
+
+import numpy as np
+import pytest
+from conftest import random_stable_system
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+from scipy.linalg import expm
+
+import aeroworkbook as aw
+
+_common = dict(deadline=timedelta(seconds=20), database=None,
+               suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+settings.register_profile("ci", max_examples=25, derandomize=True, **_common)
+settings.register_profile("long", max_examples=2000, **_common)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+
+TABLE1 = aw.paper.table1()
+MODEL = aw.build_model(TABLE1.replace(precision=1e-15), 1)      # exact-looking data: no warning here
+
+# ---------------------------------------------------------------- generated bad values
+not_finite = st.sampled_from([math.nan, math.inf, -math.inf])
+complex_number = st.complex_numbers(allow_nan=False, allow_infinity=False, max_magnitude=1e6).filter(
+    lambda z: z.imag != 0)
+wrong_type = st.one_of(st.text(max_size=5), st.none(), st.just(object()), st.lists(st.floats(), max_size=3),
+                       st.dictionaries(st.text(max_size=2), st.integers(), max_size=2))
+bad_number = st.one_of(not_finite, complex_number, wrong_type)
+bad_positive = st.one_of(bad_number, st.floats(max_value=0.0, allow_nan=False, allow_infinity=False))
+bad_count = st.one_of(st.integers(max_value=0), st.booleans(), wrong_type, not_finite,
+                      st.floats(allow_nan=False, allow_infinity=False).filter(lambda x: not float(x).is_integer()),
+                      st.integers(min_value=10**6, max_value=10**30))
+bad_order = st.one_of(st.integers(max_value=-1), st.booleans(), wrong_type, not_finite,
+                      st.floats(allow_nan=False, allow_infinity=False).filter(lambda x: not float(x).is_integer()))
+bad_flag = st.one_of(st.text(max_size=6), st.integers(), st.floats(), st.none())
+
+
+def bad_vector(size=3):
+    """A 1-D array with one NaN/inf or complex entry, a string, a 2-D array, or an empty object."""
+    base = st.lists(st.floats(0.01, 10.0), min_size=size, max_size=size)
+    return st.one_of(
+        st.tuples(base, st.integers(0, size - 1), not_finite).map(lambda a: _put(a[0], a[1], a[2])),
+        st.tuples(base, st.integers(0, size - 1), complex_number).map(lambda a: _put(a[0], a[1], a[2])),
+        st.text(min_size=1, max_size=5),
+        st.lists(st.lists(st.floats(0.01, 1.0), min_size=2, max_size=2), min_size=2, max_size=2),
+        st.just([1e200]),
+    )
+
+
+def bad_matrix(m=3):
+    """An m x m matrix with one non-finite or complex entry, or the wrong shape, or not numbers at all."""
+    return st.one_of(
+        st.tuples(st.integers(0, m * m - 1), not_finite).map(lambda a: _put(np.zeros((m, m)), a[0], a[1])),
+        st.tuples(st.integers(0, m * m - 1), complex_number).map(lambda a: _put(np.zeros((m, m)), a[0], a[1])),
+        st.integers(1, 5).filter(lambda n: n != m).map(lambda n: np.zeros((n, n))),
+        st.just(np.zeros((m, m + 1))), st.just(np.zeros(m)),
+        st.text(min_size=1, max_size=5), st.none(),
+    )
+
+
+def _put(values, index, value):
+    a = np.array(values, dtype=complex if isinstance(value, complex) else float)
+    a.flat[index] = value
+    return a
+
+
+def named_error(name, call):
+    """call() raises ValueError or TypeError (nothing else) whose message names `name`."""
+    with pytest.raises((ValueError, TypeError)) as info:
+        out = call()
+        print("returned", out)
+    assert type(info.value) in (ValueError, TypeError), repr(info.value)
+    assert name.lower() in str(info.value).lower(), str(info.value)
+    assert len(str(info.value)) < 1000
+
+
+# ---------------------------------------------------------------- bad inputs
+@given(bad_order)
+def test_build_model_bad_p(p):
+    named_error("p", lambda: aw.build_model(TABLE1, p))
+
+
+@given(bad_flag.filter(lambda v: not isinstance(v, bool)))
+def test_build_model_bad_static(static):
+    named_error("static", lambda: aw.build_model(TABLE1, 1, static=static))
+
+
+@given(bad_vector())
+def test_frequency_response_bad_k(k):
+    named_error("k", lambda: MODEL.frequency_response(k))
+
+
+@given(bad_vector())
+def test_weighting_pattern_bad_t(t):
+    assume(not (np.ndim(t) == 1 and np.size(t) == 1))      # [1e200] is a valid time
+    named_error("t", lambda: MODEL.weighting_pattern(t))
+
+
+@given(st.sampled_from(["A2", "A1", "A0", "minus_int_phi"]), bad_matrix())
+def test_aerodata_bad_matrix(field, value):
+    assume(not (field == "minus_int_phi" and value is None))   # None: no static condition, valid
+    named_error(field, lambda: TABLE1.replace(**{field: value}))
+
+
+@given(bad_positive, st.sampled_from(["chord", "semispan"]))
+def test_wing_bad_dimensions(value, field):
+    named_error(field, lambda: aw.vlm.RectangularWing(**{field: value}))
+
+
+@given(bad_count, st.sampled_from(["nc", "ns"]))
+def test_wing_bad_counts(value, field):
+    named_error(field, lambda: aw.vlm.RectangularWing(**{field: value}))
+
+
+@given(bad_flag.filter(lambda v: not isinstance(v, bool)))
+def test_wing_bad_wall(wall):
+    named_error("wall", lambda: aw.vlm.RectangularWing(wall=wall))
+
+
+@given(bad_count)
+def test_time_response_bad_steps(steps):
+    named_error("steps", lambda: aw.vlm.time_response(aw.vlm.Airfoil(nc=6), [aw.modes.heave()], steps))
+
+
+@given(bad_positive)
+def test_harmonic_bad_wake_length(length):
+    assume(length is not None)                               # None is the default
+    named_error("wake_length", lambda: aw.vlm.harmonic(aw.vlm.Airfoil(nc=6), [aw.modes.heave()], [0.1],
+                                                       wake_length=length, cache=False))
+
+
+@given(bad_vector().filter(lambda v: not isinstance(v, list)))      # C(k) takes any shape of real k
+def test_theodorsen_bad_k(k):
+    named_error("k", lambda: aw.theodorsen.C(k))
+
+
+@given(bad_number, st.sampled_from(["hinge", "inboard", "tip"]))
+def test_control_mode_bad_geometry(value, field):
+    named_error(field, lambda: aw.modes.control(**{field: value}))
+
+
+@given(bad_positive, st.sampled_from(["mu", "r2", "sigma"]))
+def test_typical_section_bad_parameters(value, field):
+    kw = dict(a=-0.2, e=-0.1, mu=20.0, r2=0.24, sigma=0.4)
+    named_error(field, lambda: aw.flutter.TypicalSection(**{**kw, field: value}))
+
+
+@given(bad_count)
+def test_pole_spread_bad_n_samples(n):
+    named_error("n_samples", lambda: aw.rounding.pole_spread(TABLE1, 1, n_samples=n))
+
+
+@given(st.sampled_from([0, 1, 2, 3, 8, 9, 10, 15]), st.integers(1, 9))
+def test_sizes_are_computed_or_refused_never_hung(exponent, digit):
+    """Wake rows from 1 to 1e16: a small number computed, a huge one refused at once with a ValueError
+    that says how much it needs (between, 1e7 rows take a few seconds: benchmarks/fuzz_api.py)."""
+    import time
+
+    rows = digit * 10**exponent
+    t0 = time.perf_counter()
+    try:
+        ops = aw.vlm.Operators(aw.vlm.Airfoil(nc=10), [aw.modes.heave()], rows)
+    except ValueError as exc:
+        assert "wake rows" in str(exc) and ("GiB" in str(exc) or "operations" in str(exc)), str(exc)
+        assert rows > 10**7 and time.perf_counter() - t0 < 1.0
+    else:
+        assert ops.rows == rows and rows < 10**4
+
+
+# ---------------------------------------------------------------- valid inputs: invariants
+def exact_data(F, G, H, n):
+    m = G.shape[1]
+    z = np.zeros((m, m))
+    markov = [H @ np.linalg.matrix_power(F, i) @ G for i in range(n)]
+    return aw.AeroData(z, z, z, markov, minus_int_phi=-H @ np.linalg.solve(F, G))
+
+
+systems = st.tuples(st.integers(0, 10**6), st.integers(1, 3), st.integers(1, 3))
+
+
+@given(systems)
+def test_markov_parameters_matched(case):
+    """H F^n G = Phi^(n)(0+) for n < 2p (Eq. 17), to 1e-10 relative, and with the static condition."""
+    seed, m, p = case
+    F, G, H = random_stable_system(np.random.default_rng(seed), m * p, m)
+    data = exact_data(F, G, H, 2 * p)
+    assume(aw.realization.conditioning(data, p).cond_S0 < 1e6)
+    model = aw.build_model(data, p)
+    for n in range(2 * p):
+        scale = np.abs(data.markov[n]).max()
+        assert np.abs(model.markov(n) - data.markov[n]).max() <= 1e-10 * scale
+    static = aw.build_model(data, p, static=True)
+    assert np.abs(static.markov(-1) - data.minus_int_phi).max() <= 1e-10 * np.abs(data.minus_int_phi).max()
+
+
+@given(systems, st.integers(0, 2), st.floats(-6, 6))
+def test_poles_invariant_under_rescaling_a_mode(case, mode, log_factor):
+    seed, m, p = case
+    assume(mode < m)
+    F, G, H = random_stable_system(np.random.default_rng(seed), m * p, m)
+    data = exact_data(F, G, H, 2 * p)
+    assume(aw.realization.conditioning(data, p).cond_S0 < 1e6)
+    s = np.ones(m)
+    s[mode] = 10.0**log_factor
+    S = np.diag(s)
+    scaled = data.replace(markov=S @ data.markov @ S, minus_int_phi=S @ data.minus_int_phi @ S)
+    for method in ("hankel", "svd"):
+        a = np.sort_complex(aw.build_model(data, p, method=method).poles())
+        b = np.sort_complex(aw.build_model(scaled, p, method=method).poles())
+        assert a.shape == b.shape
+        np.testing.assert_allclose(b, a, rtol=1e-8, atol=1e-12)
+
+
+@given(systems)
+def test_realization_recovers_the_poles_of_a_stable_system(case):
+    seed, m, p = case
+    F, G, H = random_stable_system(np.random.default_rng(seed), m * p, m)
+    data = exact_data(F, G, H, 2 * p + 2)
+    assume(aw.realization.conditioning(data, p).cond_S0 < 1e6)
+    exact = np.sort_complex(np.linalg.eigvals(F))
+    model = aw.build_model(data, p)
+    np.testing.assert_allclose(np.sort_complex(model.poles()), exact, rtol=1e-7, atol=1e-10)
+    assert model.is_stable()
+    wider = aw.build_model(data, p + 1, method="svd")          # one block more: the rank stays m p
+    assert wider.order == m * p and wider.is_stable()
+    np.testing.assert_allclose(np.sort_complex(wider.poles()), exact, rtol=1e-6, atol=1e-9)
+
+
+@given(st.integers(2, 3), st.floats(0.1, 3.0), st.integers(0, 10**6))
+def test_defective_F_is_handled(size, a, seed):
+    """A Jordan block (one pole of multiplicity `size`, one eigenvector): the responses are exact."""
+    rng = np.random.default_rng(seed)
+    J = -a * np.eye(size) + np.diag(np.ones(size - 1), 1)
+    T = rng.normal(size=(size, size)) + 3 * np.eye(size)
+    F = np.linalg.solve(T, J @ T)
+    G, H = rng.normal(size=(size, 1)), rng.normal(size=(1, size))
+    data = exact_data(F, G, H, 2 * size)
+    assume(np.all(np.abs(data.markov) > 1e-8))
+    model = aw.build_model(data, size)
+    t = np.array([0.0, 0.3, 1.0, 4.0])
+    reference = np.array([(H @ expm(F * tt) @ G)[0, 0] for tt in t])
+    scale = max(1.0, np.abs(reference).max())
+    np.testing.assert_allclose(model.weighting_pattern(t)[:, 0, 0], reference, atol=1e-7 * scale)
+    step = np.array([(H @ np.linalg.solve(F, expm(F * tt) - np.eye(size)) @ G)[0, 0] for tt in t])
+    np.testing.assert_allclose(model.memory_step_response(t)[:, 0, 0], step, atol=1e-7 * max(1.0, np.abs(step).max()))
+    assert np.all(np.isfinite(model.response_to_t2(t)))
+
+
+@given(st.lists(st.floats(0.0, 1e6), min_size=1, max_size=8))
+def test_frequency_response_of_valid_k_is_finite(k):
+    assert np.all(np.isfinite(MODEL.frequency_response(k)))
+    assert np.all(np.isfinite(aw.theodorsen.C(k)))
