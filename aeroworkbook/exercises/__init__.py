@@ -27,18 +27,7 @@ from . import (
     static,
     time_domain,
 )
-from .analytic import *  # noqa: F403
 from .checking import Exercise, Feedback
-from .competing import *  # noqa: F403
-from .explorer import *  # noqa: F403
-from .flutter import *  # noqa: F403
-from .frequency import *  # noqa: F403
-from .lattice import *  # noqa: F403
-from .motion import *  # noqa: F403
-from .realization import *  # noqa: F403
-from .reproducing import *  # noqa: F403
-from .static import *  # noqa: F403
-from .time_domain import *  # noqa: F403
 
 #: The chapter modules in the order of the notebooks.
 CHAPTERS = (motion, time_domain, realization, frequency, static, lattice, reproducing, explorer, analytic, flutter,
@@ -61,5 +50,8 @@ def find(name: str) -> Exercise:
     raise ValueError(f"no exercise called {name!r}; the registry has {[e.name for e in registry()]}")
 
 
+# aw.exercises.check_<name> for every exercise of the registry (each check is its record's `check`).
+globals().update({f"check_{exercise.name}": exercise.check for exercise in registry()})
+
 __all__ = ["Exercise", "Feedback", "registry", "find", "CHAPTERS",
-           *(name for chapter in CHAPTERS for name in chapter.__all__ if name.startswith("check_"))]
+           *(f"check_{exercise.name}" for exercise in registry())]

@@ -103,7 +103,4 @@ fast_pulse_error = Exercise(
 
 EXERCISES = [roger_steady_error, fast_pulse_error]
 
-check_roger_steady_error = roger_steady_error.check
-check_fast_pulse_error = fast_pulse_error.check
-
-__all__ = ["NOTEBOOK", "EXERCISES", "check_roger_steady_error", "check_fast_pulse_error"]
+__all__ = ["NOTEBOOK", "EXERCISES"]

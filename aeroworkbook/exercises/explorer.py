@@ -58,7 +58,4 @@ unstable_settings = Exercise(
 
 EXERCISES = [unstable_grids, unstable_settings]
 
-check_unstable_grids = unstable_grids.check
-check_unstable_settings = unstable_settings.check
-
-__all__ = ["NOTEBOOK", "EXERCISES", "check_unstable_grids", "check_unstable_settings"]
+__all__ = ["NOTEBOOK", "EXERCISES"]

@@ -70,9 +70,4 @@ flutter_reduced_frequency = Exercise(
 
 EXERCISES = [typical_section_nu, flutter_bisection, flutter_reduced_frequency]
 
-check_typical_section_nu = typical_section_nu.check
-check_flutter_bisection = flutter_bisection.check
-check_flutter_reduced_frequency = flutter_reduced_frequency.check
-
-__all__ = ["NOTEBOOK", "EXERCISES", "check_typical_section_nu", "check_flutter_bisection",
-           "check_flutter_reduced_frequency"]
+__all__ = ["NOTEBOOK", "EXERCISES"]

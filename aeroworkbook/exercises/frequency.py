@@ -73,8 +73,4 @@ first_unmatched = Exercise(
 
 EXERCISES = [series_order, model_response, first_unmatched]
 
-check_series_order = series_order.check
-check_model_response = model_response.check
-check_first_unmatched = first_unmatched.check
-
-__all__ = ["NOTEBOOK", "EXERCISES", "check_series_order", "check_model_response", "check_first_unmatched"]
+__all__ = ["NOTEBOOK", "EXERCISES"]

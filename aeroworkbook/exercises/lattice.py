@@ -84,8 +84,4 @@ richardson_lift_slope = Exercise(
 
 EXERCISES = [wake_rows, lift_slope_2d, richardson_lift_slope]
 
-check_wake_rows = wake_rows.check
-check_lift_slope_2d = lift_slope_2d.check
-check_richardson_lift_slope = richardson_lift_slope.check
-
-__all__ = ["NOTEBOOK", "EXERCISES", "check_wake_rows", "check_lift_slope_2d", "check_richardson_lift_slope"]
+__all__ = ["NOTEBOOK", "EXERCISES"]

@@ -61,8 +61,5 @@ torsion_due_to_control = Exercise(
 
 EXERCISES = [control_mass, torsion_due_to_control]
 
-check_control_mass = control_mass.check
-check_torsion_due_to_control = torsion_due_to_control.check
-
-__all__ = ["NOTEBOOK", "EXERCISES", "check_control_mass", "check_torsion_due_to_control"]
+__all__ = ["NOTEBOOK", "EXERCISES"]
 

@@ -115,10 +115,4 @@ static_residual = Exercise(
 
 EXERCISES = [markov_count, hankel_S1, p1_poles, static_residual]
 
-check_markov_count = markov_count.check
-check_hankel_S1 = hankel_S1.check
-check_p1_poles = p1_poles.check
-check_static_residual = static_residual.check
-
-__all__ = ["NOTEBOOK", "EXERCISES", "check_markov_count", "check_hankel_S1", "check_p1_poles",
-           "check_static_residual"]
+__all__ = ["NOTEBOOK", "EXERCISES"]

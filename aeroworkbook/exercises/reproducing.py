@@ -93,7 +93,4 @@ low_k_error = Exercise(
 
 EXERCISES = [richardson_A2, low_k_error]
 
-check_richardson_A2 = richardson_A2.check
-check_low_k_error = low_k_error.check
-
-__all__ = ["NOTEBOOK", "EXERCISES", "check_richardson_A2", "check_low_k_error"]
+__all__ = ["NOTEBOOK", "EXERCISES"]

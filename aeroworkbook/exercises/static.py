@@ -56,7 +56,4 @@ model_steady_column = Exercise(
 
 EXERCISES = [steady_force, model_steady_column]
 
-check_steady_force = steady_force.check
-check_model_steady_column = model_steady_column.check
-
-__all__ = ["NOTEBOOK", "EXERCISES", "check_steady_force", "check_model_steady_column"]
+__all__ = ["NOTEBOOK", "EXERCISES"]

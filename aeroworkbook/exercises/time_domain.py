@@ -57,7 +57,4 @@ markov_from_samples = Exercise(
 
 EXERCISES = [added_mass_2d, markov_from_samples]
 
-check_added_mass_2d = added_mass_2d.check
-check_markov_from_samples = markov_from_samples.check
-
-__all__ = ["NOTEBOOK", "EXERCISES", "check_added_mass_2d", "check_markov_from_samples"]
+__all__ = ["NOTEBOOK", "EXERCISES"]
