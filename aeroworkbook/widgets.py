@@ -477,17 +477,23 @@ class _Blitter:
         canvas.blit_whole(self.fig.bbox)
 
 
-def draw_state(state: ExplorerState, fig=None):
-    """Pole map (left) and Bode plot of the chosen element (right), on one figure."""
+def _three_panels(fig, right_width: float):
+    """A figure (new if None, else cleared) with one tall panel on the left and two on the right that
+    share their x axis: (fig, left, right top, right bottom)."""
     import matplotlib.pyplot as plt
 
     if fig is None:
         fig = plt.figure(figsize=(11, 4.6))
     fig.clear()
-    grid = fig.add_gridspec(2, 2, width_ratios=(1, 1.35))
-    ax_amp = fig.add_subplot(grid[0, 1])
-    panels = ExplorerFigure(fig.add_subplot(grid[:, 0]), (ax_amp, fig.add_subplot(grid[1, 1], sharex=ax_amp)))
-    panels.update(state)
+    grid = fig.add_gridspec(2, 2, width_ratios=(1, right_width))
+    top = fig.add_subplot(grid[0, 1])
+    return fig, fig.add_subplot(grid[:, 0]), top, fig.add_subplot(grid[1, 1], sharex=top)
+
+
+def draw_state(state: ExplorerState, fig=None):
+    """Pole map (left) and Bode plot of the chosen element (right), on one figure."""
+    fig, left, amp, phase = _three_panels(fig, 1.35)
+    ExplorerFigure(left, (amp, phase)).update(state)
     fig.tight_layout()
     return fig
 
@@ -958,15 +964,8 @@ class FlutterFigure:
 
 def draw_flutter_state(state: FlutterState, fig=None):
     """The flutter explorer's panels on one figure (root locus left, V-g over V-omega right)."""
-    import matplotlib.pyplot as plt
-
-    if fig is None:
-        fig = plt.figure(figsize=(11, 4.6))
-    fig.clear()
-    grid = fig.add_gridspec(2, 2, width_ratios=(1, 1.2))
-    ax_g = fig.add_subplot(grid[0, 1])
-    panels = FlutterFigure(fig.add_subplot(grid[:, 0]), ax_g, fig.add_subplot(grid[1, 1], sharex=ax_g))
-    panels.update(state)
+    fig, left, ax_g, ax_omega = _three_panels(fig, 1.2)
+    FlutterFigure(left, ax_g, ax_omega).update(state)
     fig.tight_layout()
     return fig
 
