@@ -101,6 +101,7 @@ case "$cmd" in
         "$VENV/bin/jupyter" nbconvert --to notebook --log-level=WARN \
             --TagRemovePreprocessor.enabled=True --TagRemovePreprocessor.remove_cell_tags=solution \
             --output-dir "$1" notebooks/[0-9][0-9]-*.ipynb
+        cp -r notebooks/figures "$1"/   # the pictures the notebooks show
         echo "workbook.sh: the student edition is in $1 (run it with the package installed: pip install $(pwd))" >&2 ;;
     book)
         setup

@@ -29,6 +29,14 @@ def edition(tmp_path_factory):
     return out
 
 
+def test_every_picture_a_notebook_shows_is_in_the_edition(edition):
+    for path in sorted(edition.glob("*.ipynb")):
+        cells = json.loads(path.read_text())["cells"]
+        text = "".join("".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
+        for picture in re.findall(r"\((figures/[^)\s]+)\)", text):
+            assert (edition / picture).is_file(), f"{path.name} shows {picture}, missing from the student edition"
+
+
 def outputs_text(nb) -> str:
     parts = []
     for cell in nb["cells"]:
