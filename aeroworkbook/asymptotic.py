@@ -27,7 +27,11 @@ wanted coefficients at its end u = 0 (k = infinity).  The estimate mirrors the t
   precision at every k.
 * Windows k_lo = 3, 5, 8 (in the paper's normalisation, k = omega b / V), each with the degrees
   D = n + 6 and n + 8, where n is the number of coefficients wanted from that part: six fits,
-  each with at least D + 4 points of the table in its window (fewer points lower D, down to n).
+  each with at least D + 4 points of the table in its window (fewer points lower D, down to n),
+  and only windows the table spans from k_lo to 2 k_lo or beyond, at least two of them: fits on a
+  short window, or in one window alone, agree with each other better than with the truth (strip
+  theory tabulated to k = 8: the spread of the two fits on k >= 3 said 5 % for Phi'''(0+), the
+  error was 18 %).
   The estimate is the median of the fits, half their range the error estimate.  Why these: the
   series in u converges only for k above the magnitude of the aerodynamic poles (up to 4.9 for
   the p = 2 model of Table 1), so k_lo cannot be small; and the higher k_lo, the smaller the
@@ -173,6 +177,8 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
 
     estimates, fits = [], []
     for k_lo in windows:
+        if table.k[-1] < 2 * k_lo:
+            continue                                        # a window must span k_lo .. 2 k_lo at least
         sel = table.k >= k_lo
         npts = int(sel.sum())
         k = table.k[sel]
@@ -200,17 +206,20 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
             c[1::2] = sign_I[:, None, None] * cI
             estimates.append(c)
             fits.append((float(k_lo), npts, DR, DI))
-    if len(estimates) < 2:
+    if len({f[0] for f in fits}) < 2:
         counts = ", ".join(f"{int(np.sum(table.k >= w))} with k >= {w:g}" for w in windows)
         raise ValueError(
             f"the table has too few high-frequency points to fit the asymptotic series (23) for "
             f"{n_markov} Markov parameters: {counts} (k up to {table.k[-1]:g}); each fit needs at least "
-            f"{need['R'] + 4} points in its window and two fits are needed. Tabulate A(k) to higher k "
-            f"(k = {2 * max(windows):g} or more), or ask for fewer Markov parameters")
+            f"{need['R'] + 4} points in a window k_lo <= k <= 2 k_lo or wider, and fits in two windows are "
+            f"needed (fits in one window agree better with each other than with the truth). Tabulate A(k) "
+            f"to higher k (k = {2 * sorted(windows)[1] if len(windows) > 1 else 2 * windows[0]:g} or more), "
+            "or ask for fewer Markov parameters")
     stack = np.stack(estimates)
     est = np.median(stack, axis=0)
     err = 0.5 * (stack.max(axis=0) - stack.min(axis=0))
     names = _names(n_markov)
+    _check_asymptotic(est, names, max(f[0] for f in fits), table.k[-1])
     rel = relative_errors(est, err)
     worst, supported = markov_support(rel[3:], max_error)
     if worst:
@@ -239,6 +248,28 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
     )
     return AsymptoticFit(data=data, error=dict(zip(names, err)), relative_error=dict(zip(names, rel.tolist())),
                          fits=tuple(fits), table=table)
+
+
+def _check_asymptotic(est, names, k_check: float, k_max: float) -> None:
+    """ValueError unless the fitted series is asymptotic where it was fitted: at k_check (the highest
+    window's lower end) each term max |c_n| / k^n, from the first that is not negligible on, must be
+    smaller than the largest before it.  Exact data pass with terms falling by factors of 3-100
+    (strip theory, Theodorsen, Table 1's models); a code whose A(k) is not accurate at these k does
+    not (the DLM of notebook 12: the A0 term 30 times the A2 term, the Markov terms larger still),
+    and its fits can agree with one another all the same."""
+    t = np.abs(est).reshape(est.shape[0], -1).max(axis=1) / k_check ** np.arange(est.shape[0])
+    first = int(np.argmax(t > 1e-12 * t.max()))
+    largest = np.maximum.accumulate(t)
+    bad = [n for n in range(first + 1, t.size) if t[n] > largest[n - 1]]
+    if bad:
+        n = bad[0]
+        raise ValueError(
+            f"the table (k up to {k_max:g}) does not follow the asymptotic series (23): at k = {k_check:g} the "
+            f"fitted term of {names[n]} (max |c| / k^{n} = {t[n]:.3g}) is larger than the terms before it "
+            f"({', '.join(f'{names[j]} {t[j]:.3g}' for j in range(n))}). A(k) at these frequencies does not "
+            "behave like -k^2 A2 + jk A1 + A0 + ...: a discretized code (a lattice, the DLM) is accurate only "
+            "while its panels are short against the wavelength 2 pi b / k; check the table's convergence "
+            "with the grid at high k")
 
 
 def _positive_floats(name, values) -> tuple:

@@ -22,6 +22,7 @@ from . import (
     frequency,
     lattice,
     motion,
+    own_wing,
     realization,
     reproducing,
     static,
@@ -31,7 +32,7 @@ from .checking import Exercise, Feedback
 
 #: The chapter modules in the order of the notebooks.
 CHAPTERS = (motion, time_domain, realization, frequency, static, lattice, reproducing, explorer, analytic, flutter,
-            competing)
+            competing, own_wing)
 
 
 def registry() -> list:

@@ -1,0 +1,176 @@
+"""Strip theory: every streamwise strip of a wing as Theodorsen's airfoil, for any chordwise mode
+shape (the Kuessner-Schwarz solution), with the whole series (23) known exactly.
+
+A table of A(k) from strip theory is exact at every k within the theory, so the frequency route
+(`aeroworkbook.asymptotic`) can be run on it as far in k and as precisely as it needs, and its
+result checked against the exact Markov parameters, which `aero_data` gives.  The theory itself
+leaves out the three-dimensional flow (the wing's own downwash, the tips, sweep): the DLM keeps it.
+
+On a strip at span station y, semichord b_y and mid-chord x_m, with x = x_m + b_y cos(theta)
+(theta = 0 at the trailing edge, pi at the leading edge) and the normalwash of mode j, Eq. (6),
+
+    W_j(theta) = dZ_j/dx + jk Z_j = -(P_0 + 2 sum_n P_n cos(n theta)),
+
+the pressure jump (lower minus upper, over rho V^2 / 2) is (Kuessner and Schwarz, 1940)
+
+    Delta C_p = 4 [a_0 tan(theta / 2) + 2 sum_n a_n sin(n theta)],
+    a_0 = C(k_y) (P_0 + P_1) - P_1,   a_n = P_n + (j k_y / 2n) (P_(n-1) - P_(n+1)),
+
+with the local reduced frequency k_y = k b_y (lengths by b).  The generalized force of Eq. (4) is
+A_ij = int dy b_y int Z_i Delta C_p,j dxi, so with dxi = sin(theta) dtheta
+
+    A_ij(k) = int dy 4 b_y [a_0 int Z_i (1 - cos theta) dtheta + 2 sum_n a_n int Z_i sin(n theta) sin(theta) dtheta].
+
+(At k = 0 this is Glauert's thin-airfoil solution; the factor 2 goes with the expansion of W.)
+
+Only a_0 carries C(k_y), and only through (P_0 + P_1) = alpha_0 + jk alpha_1 (W is linear in jk):
+with C(k) = sum_n c_n (jk)^-n (`theodorsen.series_coefficients`), the memory part's series is
+4 I_0,i sum_n c_n (jk b_y)^-n (alpha_0 + jk alpha_1), which gives Phi^(n)(0+) exactly.  For the
+flat plate in heave and pitch this is `theodorsen.airfoil_A` to round-off (tested).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import theodorsen
+from . import validation as _v
+from .aerodata import AeroData
+from .gaf import GAFTable
+from .modes import check_modes
+
+__all__ = ["StripTheory", "strip_theory"]
+
+
+class StripTheory:
+    """Strip theory of one wing and list of modes, prepared once: `A(k)`, `table(k)`, `aero_data(n)`.
+
+    The k-independent integrals (the Glauert coefficients of each mode's Z and dZ/dx, and its
+    projections) are computed on Gauss-Legendre points: in y on the pieces between `breaks` (a
+    control surface's span edges, where Z jumps), in theta on the pieces between the hinge
+    (where dZ/dx jumps), `points` per piece; n_terms Glauert terms.
+    """
+
+    def __init__(self, wing, modes, n_strips: int = 24, n_terms: int = 96, points: int = 192, breaks=()):
+        from .planform import ControlSurface, TrapezoidalWing
+
+        if not isinstance(wing, TrapezoidalWing):
+            raise TypeError(f"wing must be an aeroworkbook.planform.TrapezoidalWing; got {type(wing).__name__}")
+        self.wing = wing
+        self.modes = check_modes(modes)
+        n_strips = _v.integer("n_strips", n_strips, minimum=1, maximum=10_000)
+        n_terms = _v.integer("n_terms", n_terms, minimum=2, maximum=4096)
+        points = _v.integer("points", points, minimum=4, maximum=20_000)
+        _v.check_memory(8.0 * 6 * n_strips * (n_terms + 2) * 2 * points * len(self.modes),
+                        f"strip theory with {n_strips} strips, {n_terms} terms and {points} points",
+                        "use fewer strips, terms or points")
+        flaps = [mo for mo in self.modes if isinstance(mo, ControlSurface)]
+        edges = {0.0, wing.semispan} | {float(b) for b in breaks}
+        edges |= {e for mo in flaps for e in (mo.inboard, mo.outboard)}
+        edges = np.array(sorted(e for e in edges if 0.0 <= e <= wing.semispan))
+        hinges = sorted({mo.hinge for mo in flaps})
+        # Span: Gauss-Legendre per piece, about n_strips in all.
+        gy, gw = np.polynomial.legendre.leggauss(max(2, int(np.ceil(n_strips / (len(edges) - 1)))))
+        ys, wy = [], []
+        for a, b in zip(edges[:-1], edges[1:]):
+            ys.append(0.5 * (b - a) * gy + 0.5 * (a + b))
+            wy.append(0.5 * (b - a) * gw)
+        self.y, self.wy = np.concatenate(ys), np.concatenate(wy)
+        self.b = 0.5 * wing.chord(self.y)                                  # local semichords
+        # Chord: theta in [0, pi], split where cos(theta) is a hinge (chord fraction f: xi = 2 f - 1).
+        cuts = [0.0] + sorted(np.arccos(2 * h - 1) for h in hinges) + [np.pi]
+        gt, gtw = np.polynomial.legendre.leggauss(points)
+        th, wt = [], []
+        for a, b in zip(cuts[:-1], cuts[1:]):
+            if b > a:
+                th.append(0.5 * (b - a) * gt + 0.5 * (a + b))
+                wt.append(0.5 * (b - a) * gtw)
+        theta, wtheta = np.concatenate(th), np.concatenate(wt)
+        # Points (x, y) on every strip; the quadrature weights.
+        xm = wing.leading_edge(self.y) + self.b
+        X = xm[:, None] + self.b[:, None] * np.cos(theta)[None, :]
+        Y = np.broadcast_to(self.y[:, None], X.shape)
+        Z, Zx = (np.stack(v) for v in zip(*(mo.evaluate(X, Y) for mo in self.modes)))   # (m, strips, points)
+        n = np.arange(n_terms + 2)
+        cos_n = np.cos(np.outer(n, theta)) * wtheta[None, :]               # (terms, points)
+        # W = Zx + jk Z = -(P_0 + 2 sum P_n cos n theta): P_n = -(1/pi) int W cos(n theta) (n >= 1: half that x2)
+        self.Px = -np.einsum("msp,np->msn", Zx, cos_n) / np.pi
+        self.Pz = -np.einsum("msp,np->msn", Z, cos_n) / np.pi
+        # Projections of Z_i: I_0 = int Z (1 - cos theta), I_n = 2 int Z sin(n theta) sin(theta).
+        self.I0 = np.einsum("msp,p->ms", Z, (1 - np.cos(theta)) * wtheta)
+        sin_n = 2 * np.sin(np.outer(n[1:n_terms + 1], theta)) * (np.sin(theta) * wtheta)[None, :]
+        self.In = np.einsum("msp,np->msn", Z, sin_n)                      # n = 1 .. n_terms
+        self.n_terms = n_terms
+
+    @property
+    def m(self) -> int:
+        return len(self.modes)
+
+    @property
+    def mode_names(self) -> tuple:
+        return tuple(mo.name for mo in self.modes)
+
+    def A(self, k) -> np.ndarray:
+        """A(k), (len(k), m, m), Eq. (21) by strip theory."""
+        k = _v.real_vector("k", k)
+        if np.any(k < 0) or not np.all(np.isfinite(k)):
+            raise ValueError(f"k must be finite and >= 0; got {_v.show(k)}")
+        N = self.n_terms
+        out = np.empty((k.size, self.m, self.m), complex)
+        nn = np.arange(1, N + 1)
+        for i, kk in enumerate(k):
+            ky = kk * self.b                                               # (strips,)
+            P = self.Px + 1j * kk * self.Pz                                # (m_j, strips, N + 2)
+            Cy = theodorsen.C(ky) if kk > 0 else np.ones_like(ky)
+            a0 = Cy[None, :] * (P[:, :, 0] + P[:, :, 1]) - P[:, :, 1]      # (m_j, strips)
+            an = P[:, :, 1:N + 1] + (1j * ky[None, :, None] / (2 * nn)) * (P[:, :, 0:N] - P[:, :, 2:N + 2])
+            per_strip = 4 * self.b * self.wy                               # (strips,)
+            out[i] = (np.einsum("is,js,s->ij", self.I0, a0, per_strip)
+                      + np.einsum("isn,jsn,s->ij", self.In, an, per_strip))
+        return out
+
+    def table(self, k) -> GAFTable:
+        """A(k) as a GAFTable, with its provenance."""
+        k = _v.real_vector("k", k)
+        return GAFTable(k, self.A(k), mode_names=self.mode_names, reference_length=1.0,
+                        provenance={"code": "aeroworkbook.strip (strip theory, Kuessner-Schwarz)",
+                                    "wing": f"{self.wing}", "strips": int(self.y.size), "terms": self.n_terms})
+
+    def aero_data(self, n_markov: int = 4) -> AeroData:
+        """The exact A2, A1, A0, Phi^(n)(0+) (n < n_markov) and -int Phi of strip theory.
+
+        A(k) = [the part without C] + 4 sum_s w_s b_s I_0,i C(k b_s) (alpha_0 + jk alpha_1)_j, and
+        C(k b) = sum_n c_n (jk b)^-n; the coefficients of (jk)^2, jk, 1 and (jk)^-(n+1) are read off.
+        """
+        n_markov = _v.integer("n_markov", n_markov, minimum=1, maximum=theodorsen.MAX_SERIES - 2)
+        c = theodorsen.series_coefficients(n_markov + 2)
+        N = self.n_terms
+        nn = np.arange(1, N + 1)
+        per_strip = 4 * self.b * self.wy
+        alpha0 = self.Px[:, :, 0] + self.Px[:, :, 1]                      # (m_j, strips)
+        alpha1 = self.Pz[:, :, 0] + self.Pz[:, :, 1]
+        # The part without C: -P_1 I_0 + sum_n a_n I_n, a_n = P_n + (jk b / 2n)(P_(n-1) - P_(n+1)), P = Px + jk Pz.
+        def proj(Pc):
+            return np.einsum("isn,jsn,s->ij", self.In, Pc, per_strip)
+        lo = lambda P: P[:, :, 1:N + 1]                                   # noqa: E731
+        d = lambda P: (P[:, :, 0:N] - P[:, :, 2:N + 2]) * self.b[None, :, None] / (2 * nn)   # noqa: E731
+        I0P1 = lambda P: np.einsum("is,js,s->ij", self.I0, P[:, :, 1], per_strip)          # noqa: E731
+        poly0 = -I0P1(self.Px) + proj(lo(self.Px))                         # coefficient of 1
+        poly1 = -I0P1(self.Pz) + proj(lo(self.Pz)) + proj(d(self.Px))     # of jk
+        poly2 = proj(d(self.Pz))                                           # of (jk)^2
+        # C's part: sum_n c_n b^-n (jk)^-n (alpha_0 + jk alpha_1).
+        def circ(power_of_b, coef, alpha):
+            return coef * np.einsum("is,js,s->ij", self.I0, alpha * self.b[None, :] ** power_of_b, per_strip)
+        A2 = poly2.real
+        A1 = (poly1 + circ(0, c[0], alpha1)).real
+        A0 = (poly0 + circ(0, c[0], alpha0) + circ(-1, c[1], alpha1)).real
+        markov = np.array([(circ(-(n + 1), c[n + 1], alpha0) + circ(-(n + 2), c[n + 2], alpha1)).real
+                           for n in range(n_markov)])
+        steady = (poly0 + circ(0, 1.0, alpha0)).real                       # C(0) = 1
+        return AeroData(A2, A1, A0, markov, minus_int_phi=A0 - steady, mode_names=self.mode_names,
+                        source=f"strip theory of {self.wing} (exact series of C(k))")
+
+
+def strip_theory(wing, modes, **options) -> StripTheory:
+    """`StripTheory(wing, modes, **options)`."""
+    return StripTheory(wing, modes, **options)
