@@ -77,9 +77,18 @@ class AeroData:
         producer computed besides the AeroData comes back in its own typed result (e.g.
         `vlm.LatticeResult`).
     precision : float
-        Relative precision of the numbers (5e-5 for a table printed to 5 significant
-        digits; machine precision for exact data). Used to judge whether the Hankel
-        matrix S0 is too ill-conditioned for the data, never to change a result.
+        Relative precision of the numbers as one figure (5e-5 for a table printed to 5
+        significant digits; machine precision for exact data): the bound for every number
+        that has no finer figure below.  Given only the two below, it is the largest of them.
+    markov_precision : tuple of float, one per Markov parameter
+        Relative precision of each Phi^(n)(0+) (its error relative to its largest entry):
+        a lattice or a fit knows Phi(0) far better than Phi^(5)(0+).  Not given: `precision`
+        for each.
+    static_precision : float
+        Relative precision of -int Phi dt (not given: `precision`).
+        The three figures judge whether the Hankel matrix S0 is too ill-conditioned for the
+        data (`realization.conditioning` uses those of exactly the parameters a model uses),
+        never change a result.
     """
 
     A2: np.ndarray
@@ -89,8 +98,10 @@ class AeroData:
     minus_int_phi: np.ndarray | None = None
     mode_names: tuple = ()
     source: str = "user data"
-    precision: float = float(np.finfo(float).eps)
+    precision: float | None = None
     meta: dict = field(default_factory=dict, compare=False)
+    markov_precision: tuple | None = None
+    static_precision: float | None = None
 
     def __post_init__(self):
         A2 = _as_matrix("A2", self.A2, None)
@@ -115,15 +126,26 @@ class AeroData:
         names = _v.mode_names(self.mode_names, m)
         if not isinstance(self.source, str):
             raise ValueError(f"source must be a string; got {_v.show(self.source)}")
-        prec = _v.number("precision", self.precision)
-        if not 0 < prec < 1:
-            raise ValueError(f"precision must be a relative precision in (0, 1); got {self.precision!r}")
+        mprec = None if self.markov_precision is None else _precisions(self.markov_precision, mk.shape[0])
+        sprec = None if self.static_precision is None else _relative_precision("static_precision",
+                                                                               self.static_precision)
+        if sprec is not None and mip is None:
+            raise ValueError("static_precision is the precision of -int Phi dt, but minus_int_phi is None")
+        if self.precision is not None:
+            prec = _relative_precision("precision", self.precision)
+        else:
+            given = (mprec or ()) + ((sprec,) if sprec is not None else ())
+            prec = max(given) if given else EXACT
+        mprec = (prec,) * mk.shape[0] if mprec is None else mprec
+        sprec = None if mip is None else (prec if sprec is None else sprec)
         for key, val in (("A2", A2), ("A1", A1), ("A0", A0), ("markov", mk), ("minus_int_phi", mip)):
             if val is not None:
                 val.setflags(write=False)
             object.__setattr__(self, key, val)
         object.__setattr__(self, "mode_names", names)
         object.__setattr__(self, "precision", prec)
+        object.__setattr__(self, "markov_precision", mprec)
+        object.__setattr__(self, "static_precision", sprec)
         object.__setattr__(self, "meta", _provenance(self.meta))
 
     @property
@@ -160,15 +182,53 @@ class AeroData:
         return asymptotic_series(self.A2, self.A1, self.A0, self.markov[:n_terms], k)
 
     def replace(self, **changes) -> AeroData:
-        """A copy with some fields changed."""
+        """A copy with some fields changed.
+
+        A new `precision` alone applies to every number (the per-parameter figures are dropped);
+        fewer Markov parameters keep their own precisions, more need `markov_precision`."""
         fields = dict(A2=self.A2, A1=self.A1, A0=self.A0, markov=self.markov,
                       minus_int_phi=self.minus_int_phi, mode_names=self.mode_names,
-                      source=self.source, precision=self.precision, meta=dict(self.meta))
+                      source=self.source, precision=self.precision, meta=dict(self.meta),
+                      markov_precision=self.markov_precision, static_precision=self.static_precision)
         unknown = set(changes) - set(fields)
         if unknown:
             raise ValueError(f"unknown AeroData fields {sorted(unknown)}; known: {sorted(fields)}")
+        if "precision" in changes:
+            fields.update(markov_precision=None, static_precision=None)
+        if "markov" in changes and "markov_precision" not in changes and fields["markov_precision"] is not None:
+            mk = np.asarray(changes["markov"])
+            n = mk.shape[0] if mk.ndim == 3 else 1
+            if n > len(self.markov_precision):
+                if set(self.markov_precision) != {self.precision}:
+                    raise ValueError(f"replace(markov=...) with {n} Markov parameters, more than the "
+                                     f"{len(self.markov_precision)} whose precisions are known: pass markov_precision")
+                fields["markov_precision"] = None
+            else:
+                fields["markov_precision"] = self.markov_precision[:n]
+        if changes.get("minus_int_phi", 0) is None and "static_precision" not in changes:
+            fields["static_precision"] = None
         fields.update(changes)
         return AeroData(**fields)
+
+
+#: The precision of exact data: that of a double.
+EXACT = float(np.finfo(float).eps)
+
+
+def _relative_precision(name: str, value) -> float:
+    prec = _v.number(name, value)
+    if not 0 < prec < 1:
+        raise ValueError(f"{name} must be a relative precision in (0, 1); got {_v.show(value)}")
+    return prec
+
+
+def _precisions(value, n: int) -> tuple:
+    """markov_precision as a tuple of n relative precisions in (0, 1)."""
+    arr = _v.real_array("markov_precision", value)
+    if arr.shape != (n,):
+        raise ValueError(f"markov_precision needs one relative precision per Markov parameter ({n}); "
+                         f"got shape {arr.shape}")
+    return tuple(_relative_precision(f"markov_precision[{i}]", x) for i, x in enumerate(arr.tolist()))
 
 
 def reduced_frequencies(k) -> np.ndarray:

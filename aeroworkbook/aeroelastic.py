@@ -52,6 +52,12 @@ def state_matrix(model, masses, k_modes=None, nu: float = 0.0, stiffness=None) -
     if nu < 0:
         raise ValueError(f"nu must be a non-negative mass ratio; got {nu!r}")
     Mt = M - nu * model.A2
+    sv = np.linalg.svd(Mt, compute_uv=False)
+    scale = max(np.linalg.norm(M, 2), nu * np.linalg.norm(model.A2, 2))      # what M - nu A2 is made of
+    if not sv[-1] > 10 * m * np.finfo(float).eps * scale:
+        raise ValueError(f"M - nu A2 is singular (singular values {np.array2string(sv, precision=3)}, with "
+                         f"nu = {nu:g}): x' = A x does not exist, as q'' is not determined. Check the masses "
+                         "(the virtual mass -nu A2 cancels them) or nu")
     N = model.order
     A = np.zeros((2 * m + N, 2 * m + N))
     A[:m, m:2 * m] = np.eye(m)

@@ -14,6 +14,7 @@ decide (`choices`, or ERA's `source`).  The paper's argument is that its method 
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -21,7 +22,8 @@ from scipy.linalg import expm, logm
 
 from . import validation as _v
 from .aerodata import AeroData
-from .model import StateSpaceModel
+from .model import SVD_RTOL, StateSpaceModel
+from .realization import IllConditionedWarning
 
 __all__ = ["RationalApproximation", "ERAModel", "roger", "minimum_state", "era"]
 
@@ -167,7 +169,7 @@ def minimum_state(k, A, lags, iterations: int = 60, weights=None, seed: int = 0)
                                             "weights": "uniform" if weights is None else "given"})
 
 
-def era(t, phi, order: int, data, rows: int | None = None):
+def era(t, phi, order: int, data, rows: int | None = None, rtol: float | None = None):
     """ERA on a sampled time response: t (L,) uniform, phi (L, m, m) = Phi°(t), the response to
     q = t^2/2 (`vlm.time_response`, or the `t` and `phi` of `vlm.lattice_result`); `data` (an
     AeroData) gives the nonmemory part A2, A1, A0 and the mode names.
@@ -183,14 +185,21 @@ def era(t, phi, order: int, data, rows: int | None = None):
     exactly, whatever the time step and the time t_0 of the first sample.
 
     Returns an `ERAModel` with the data's nonmemory part; the choices made are stated in its `source`.
-    ValueError where `order` exceeds the rank of the Hankel matrix, or puts a discrete pole on the
-    negative real axis (which no real continuous-time model of that order has).
+    ValueError where `order` exceeds the numerical rank of the Hankel matrix (its singular values
+    above `rtol` times the largest, rtol = `model.SVD_RTOL` = 1e-10 by default, as for
+    method='svd' on exact data: below that they are round-off, and a state kept for one fits
+    noise), or puts a discrete pole on the negative real axis (which no real continuous-time model
+    of that order has).  An unstable model is returned, with an IllConditionedWarning: a decaying
+    kernel has no growing mode, so the order exceeds what the samples determine.
     """
     if not isinstance(data, AeroData):
         raise TypeError(f"data must be an AeroData (it gives the nonmemory part); got {type(data).__name__}")
     order = _v.integer("order", order, minimum=1)
     if rows is not None:
         rows = _v.integer("rows", rows, minimum=1)
+    rtol = SVD_RTOL if rtol is None else _v.number("rtol", rtol)
+    if not 0 <= rtol < 1:
+        raise ValueError(f"rtol must be a relative threshold in [0, 1); got {_v.show(rtol)}")
     t = _v.real_vector("t", t)
     phi = _v.real_array("phi", phi)
     m = data.m
@@ -209,11 +218,13 @@ def era(t, phi, order: int, data, rows: int | None = None):
     H0 = np.block([[h[r + c] for c in range(rows)] for r in range(rows)])
     H1 = np.block([[h[r + c + 1] for c in range(rows)] for r in range(rows)])
     U, s, Vt = np.linalg.svd(H0)
-    floor = s[0] * H0.shape[0] * np.finfo(float).eps
+    floor = s[0] * max(rtol, H0.shape[0] * np.finfo(float).eps)
     if not s[order - 1] > floor:
         rank = int(np.sum(s > floor))
-        raise ValueError(f"order {order} exceeds the rank {rank} of the kernel's Hankel matrix (singular values "
-                         f"{np.array2string(s[:order], precision=3)}); use at most {rank} states")
+        rel = s[:order] / max(s[0], 1e-300)
+        raise ValueError(f"order {order} exceeds the numerical rank {rank} of the kernel's Hankel matrix "
+                         f"(singular values relative to the largest {np.array2string(rel, precision=3)}, "
+                         f"round-off below {floor / max(s[0], 1e-300):.1g}); use at most {rank} states")
     Ur, Vr, sr = U[:, :order], Vt[:order].T, np.sqrt(s[:order])
     Ad = (Ur.T @ H1 @ Vr) / sr[:, None] / sr[None, :]
     B = (sr[:, None] * Vt[:order])[:, :m]
@@ -232,8 +243,15 @@ def era(t, phi, order: int, data, rows: int | None = None):
     aug[:order, order:] = np.eye(order)
     box = expm(-F * dt / 2) @ expm(aug)[:order, order:]
     G = np.linalg.solve(np.linalg.matrix_power(box, 3), expm(-F * (t[0] + 1.5 * dt)) @ B) / dt
-    return ERAModel(A2=np.array(data.A2), A1=np.array(data.A1), A0=np.array(data.A0), F=F, G=G, H=C,
-                    mode_names=data.mode_names, label=f"ERA, {order} states",
-                    source=f"ERA on {h.shape[0]} kernel samples, dt = {dt:g}, {rows} x {rows} Hankel blocks, "
-                           f"{order} states; nonmemory part from {data.source}",
-                    hankel_sv=s, dt=dt, rows=rows)
+    model = ERAModel(A2=np.array(data.A2), A1=np.array(data.A1), A0=np.array(data.A0), F=F, G=G, H=C,
+                     mode_names=data.mode_names, label=f"ERA, {order} states",
+                     source=f"ERA on {h.shape[0]} kernel samples, dt = {dt:g}, {rows} x {rows} Hankel blocks, "
+                            f"{order} states; nonmemory part from {data.source}",
+                     hankel_sv=s, dt=dt, rows=rows)
+    if not model.is_stable():
+        growing = model.poles()[model.poles().real >= 0]
+        warnings.warn(f"ERA at {order} states gives unstable poles {np.array2string(growing, precision=4)}:"
+                      " a decaying kernel has no growing mode, so the samples do not determine that many states "
+                      "(use fewer states, or a longer response); check is_stable()", IllConditionedWarning,
+                      stacklevel=2)
+    return model

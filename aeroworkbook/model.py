@@ -16,7 +16,7 @@ from . import realization as _r
 from . import validation as _v
 from .aerodata import AeroData, asymptotic_series, nonmemory_response, reduced_frequencies
 
-__all__ = ["AeroModel", "StateSpaceModel", "FiniteStateModel", "build_model", "simulate"]
+__all__ = ["AeroModel", "StateSpaceModel", "FiniteStateModel", "build_model", "simulate", "order_poles"]
 
 METHODS = ("hankel", "svd")
 
@@ -105,9 +105,9 @@ class StateSpaceModel:
         return lam, V, float(np.linalg.cond(V))
 
     def poles(self) -> np.ndarray:
-        """Characteristic roots lambda of F (Eq. 31), by decreasing real part."""
-        lam = np.linalg.eigvals(self.F) if self.order else np.zeros(0, complex)
-        return lam[np.lexsort((-lam.imag, -lam.real))]
+        """Characteristic roots lambda of F (Eq. 31), complex (also when all are real), by decreasing
+        real part and, within a conjugate pair, positive imaginary part first (`order_poles`)."""
+        return order_poles(np.linalg.eigvals(self.F) if self.order else np.zeros(0))
 
     def is_stable(self) -> bool:
         """True if every pole is in the open left half of the s plane (Eq. 16 then holds)."""
@@ -294,6 +294,13 @@ class FiniteStateModel(StateSpaceModel):
                 f"stable = {self.is_stable()}, poles = {poles}, from {self.source!r})")
 
 
+def order_poles(lam) -> np.ndarray:
+    """lam as a complex array, by decreasing real part and, within a conjugate pair, positive imaginary
+    part first: the order of every model's `poles()` and of `realization.diagonalize`."""
+    lam = np.asarray(lam, dtype=complex).ravel()
+    return lam[np.lexsort((-lam.imag, -lam.real))]
+
+
 def _ordinal(n: int) -> str:
     suffix = "th" if 10 <= n % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(n % 10, "th")
     return f"{n}{suffix}"
@@ -315,14 +322,16 @@ def build_model(data: AeroData, p: int, static: bool = False, method: str = "han
     method : 'hankel' or 'svd'
         'hankel' is the paper's F = S0^-1 S1 (Eq. 19); it fails when S0 is singular. 'svd'
         truncates S0 to its numerical rank (the paper's footnote): `rank`, or the singular values
-        above `rtol` * largest, with rtol = max(data.precision, SVD_RTOL) by default (what lies
-        below the data's precision is noise).  Both judge S0 balanced per mode, so a change of
-        a mode's units changes neither the rank nor the poles.
+        above `rtol` * largest, with rtol = max(precision, SVD_RTOL) by default, precision the largest
+        of the blocks the model uses (`realization.sequence_precision`: what lies below the data's
+        precision is noise).  Both judge S0 balanced per mode, so a change of a mode's units
+        changes neither the rank nor the poles.
 
-    `model.conditioning` holds cond(S0) and the estimated error of each pole for the data's
-    precision; when a pole may be off by more than 1 % an IllConditionedWarning says so, once
-    per data set (see `realization.conditioning`).  An unstable model is returned, not refused:
-    check `is_stable()`.
+    `model.conditioning` holds cond(S0) and the estimated error of each pole for the precision of
+    the Markov parameters the model uses (Phi(0) .. Phi^(2p-1)(0+), or with the static condition
+    -int Phi dt and Phi(0) .. Phi^(2p-2)(0+)); when a pole may be off by more than 1 % an
+    IllConditionedWarning says so, once per data set (see `realization.conditioning`).  An unstable
+    model is returned, not refused: check `is_stable()`.
     """
     if not isinstance(data, AeroData):
         raise ValueError(f"data must be an AeroData; got {type(data).__name__}")
@@ -339,11 +348,11 @@ def build_model(data: AeroData, p: int, static: bool = False, method: str = "han
         F, G, H, _ = _r.partial_realization(np.zeros((0, data.m, data.m)), 0)
         return FiniteStateModel(F=F, G=G, H=H, **common)
     if method == "hankel":
-        F, G, H, cond = _r.partial_realization(seq, p, data.precision)
+        F, G, H, cond = _r.partial_realization(seq, p)
         sv = _r.hankel_singular_values(seq, p, balanced=True)
     else:
         if rank is None and rtol is None:
-            rtol = max(data.precision, SVD_RTOL)
+            rtol = max(float(_r.sequence_precision(data, p, static).max()), SVD_RTOL)
         F, G, H, sv = _r.svd_realization(seq, p, rank=rank, rtol=rtol)
         cond = sv[0] / sv[F.shape[0] - 1]
     conditioning = _r.conditioning(data, p, static, method, rank=F.shape[0] if method == "svd" else None,
@@ -362,13 +371,20 @@ def simulate(model: AeroModel, t, q, qd, qdd) -> np.ndarray:
 
     if not all(hasattr(model, name) for name in ("A2", "A1", "A0", "order", "to_scipy")):
         raise TypeError(f"model must be a finite-state model (from build_model); got {type(model).__name__}")
-    t = _v.real_vector("t", t)
-    if t.size < 2 or not np.allclose(np.diff(t), t[1] - t[0], rtol=1e-6, atol=0) or t[1] <= t[0]:
+    t = _v.real_array("t", t)
+    if t.ndim != 1:
+        raise ValueError(f"t must be a 1-D array of times; got shape {t.shape}")
+    steps = np.diff(t)
+    if t.size < 2 or not steps[0] > 0 or not np.allclose(steps, steps[0], rtol=1e-6, atol=0):
         raise ValueError(f"t must be at least two increasing, uniformly spaced times; got {_v.show(t)}")
-    q, qd, qdd = (_v.real_array(name, a, ndim=2) for name, a in (("q", q), ("qd", qd), ("qdd", qdd)))
+    m = model.m
+    _v.check_memory(8.0 * t.size * (4 * m + 2 * model.order), f"simulate over {t.size} time steps",
+                    "use fewer time steps")
+    q, qd, qdd = (_v.real_array(name, a) for name, a in (("q", q), ("qd", qd), ("qdd", qdd)))
     for name, a in (("q", q), ("qd", qd), ("qdd", qdd)):
-        if a.shape != (t.size, model.m):
-            raise ValueError(f"{name} must have shape (len(t), m) = ({t.size}, {model.m}); got {a.shape}")
+        if a.shape != (t.size, m):
+            raise ValueError(f"{name} must have shape (len(t), m) = ({t.size}, {m}): one row per time, "
+                             f"one column per mode; got shape {a.shape}")
     f = qdd @ model.A2.T + qd @ model.A1.T + q @ model.A0.T
     if model.order:
         _, memory, _ = signal.lsim(model.to_scipy(), q, t, interp=True)

@@ -16,7 +16,7 @@ from importlib import resources
 import numpy as np
 
 from .aerodata import AeroData
-from .model import StateSpaceModel
+from .model import StateSpaceModel, order_poles
 
 __all__ = ["table1", "table2", "PrintedTriplet", "errata", "citation", "provenance", "TABLE2_MODELS"]
 
@@ -100,7 +100,9 @@ class PrintedTriplet(StateSpaceModel):
         return self.label or self.caption
 
     def poles(self) -> np.ndarray:
-        return self.lam.copy()
+        """The printed lambda_i with their conjugates, in the order of every model's `poles()`
+        (decreasing real part, positive imaginary part first); `lam` keeps the printed order."""
+        return order_poles(self.lam)
 
     def is_stable(self) -> bool:
         return bool(np.all(self.lam.real < 0))

@@ -26,6 +26,7 @@ __all__ = [
     "IllConditionedWarning",
     "required_markov",
     "markov_sequence",
+    "sequence_precision",
     "hankel",
     "transition_matrix",
     "hankel_singular_values",
@@ -46,7 +47,8 @@ ILL_CONDITIONED = 1e-2
 
 
 class IllConditionedWarning(UserWarning):
-    """The Hankel matrix S0 (or an eigenvector matrix) is ill-conditioned for the data's precision."""
+    """The Hankel matrix S0 (or an eigenvector matrix) is ill-conditioned for the data's precision, or a
+    realization (ERA) keeps states that its samples do not determine."""
 
 
 def check_order(p, name: str = "p") -> int:
@@ -91,6 +93,19 @@ def markov_sequence(data, p: int, static: bool = False) -> np.ndarray:
             raise ValueError("the static condition (28) needs -int Phi dt: the data have minus_int_phi = None")
         return np.concatenate([data.minus_int_phi[None], data.markov[:need]])
     return np.array(data.markov[:need])
+
+
+def sequence_precision(data, p: int, static: bool = False) -> np.ndarray:
+    """The relative precision of each block of `markov_sequence(data, p, static)`, shape (2p,).
+
+    Without the static condition: those of Phi(0) .. Phi^(2p-1)(0+) (`data.markov_precision`);
+    with it: that of -int Phi dt (`data.static_precision`), then those of Phi(0) .. Phi^(2p-2)(0+).
+    So a model is judged by the precision of exactly the numbers it is built from."""
+    p = check_order(p)
+    need = required_markov(p, static)
+    markov_sequence(data, p, static)        # the same checks, the same messages
+    mp = list(data.markov_precision[:need])
+    return np.array([data.static_precision, *mp] if static and p else mp, dtype=float)
 
 
 def max_order(n_markov: int, static: bool) -> int:
@@ -165,9 +180,11 @@ class Conditioning:
     """How well the data determine the model's poles (see `conditioning`).
 
     cond_S0: 2-norm condition number of S0 balanced per mode (so independent of the modes' units);
-    precision: the data's relative precision; pole_error (N,): estimated relative error of each
-    pole, the largest |change| / |pole| over `SAMPLES` copies of the data with every entry moved by
-    + or - its precision (the corners of the box of possible data, as in `rounding.pole_spread`).
+    sequence_precision (2p,): the relative precision of each block the model is built from, in the
+    order of `markov_sequence` (see `sequence_precision`), and precision the largest of them;
+    pole_error (N,): estimated relative error of each pole, the largest |change| / |pole| over
+    `SAMPLES` copies of the data with every entry of each block moved by + or - that block's
+    precision (the corners of the box of possible data, as in `rounding.pole_spread`).
     """
 
     source: str
@@ -178,6 +195,7 @@ class Conditioning:
     cond_S0: float
     precision: float
     pole_error: np.ndarray
+    sequence_precision: tuple = ()
 
     @property
     def error(self) -> float:
@@ -194,9 +212,19 @@ class Conditioning:
         if self.method == "svd":
             what += f", method='svd' at N = {self.order}"
         verdict = "ill-conditioned" if self.ill_conditioned else "well conditioned"
-        return (f"{self.source}, {what}: cond(S0) = {self.cond_S0:.2g} (balanced per mode); with data of "
-                f"relative precision {self.precision:.1g} the least certain pole may be off by {_percent(self.error)}: "
-                f"{verdict}")
+        return (f"{self.source}, {what}: cond(S0) = {self.cond_S0:.2g} (balanced per mode); with "
+                f"{self._precision_text()} the least certain pole may be off by {_percent(self.error)}: {verdict}")
+
+    def _precision_text(self) -> str:
+        prec = np.asarray(self.sequence_precision, dtype=float)
+        if prec.size < 2 or np.all(prec == prec[0]):
+            return f"data of relative precision {self.precision:.1g}"
+        names = [f"Phi^({n})" for n in range(prec.size)]
+        if self.static:
+            names = ["-int Phi"] + names[:-1]
+        lo, hi = int(np.argmin(prec)), int(np.argmax(prec))
+        return (f"{names[0]} .. {names[-1]} of relative precision {prec[lo]:.1g} ({names[lo]}) "
+                f"to {prec[hi]:.1g} ({names[hi]})")
 
     _repr_pretty_ = lambda self, printer, cycle: printer.text(str(self))  # noqa: E731
 
@@ -218,7 +246,8 @@ _REPORTED: set = set()
 def data_fingerprint(data) -> str:
     """A digest of the numbers of an AeroData (the same numbers are the same data set)."""
     h = hashlib.sha256()
-    for a in (data.A2, data.A1, data.A0, data.markov, data.minus_int_phi, np.array(data.precision)):
+    for a in (data.A2, data.A1, data.A0, data.markov, data.minus_int_phi, np.array(data.precision),
+              np.array(data.markov_precision), np.array(data.static_precision or 0.0)):
         if a is not None:
             h.update(np.ascontiguousarray(a, dtype=float).tobytes())
         h.update(b"|")
@@ -249,12 +278,14 @@ def report(data, cond: Conditioning) -> None:
                            filename="aeroworkbook", lineno=0, module="aeroworkbook.realization")
 
 
-def _pole_error(seq, p: int, precision: float, realize, poles) -> np.ndarray:
-    """Relative pole changes of realize(seq') over SAMPLES corner perturbations seq' = seq (1 +- precision)."""
+def _pole_error(seq, p: int, precision, realize, poles) -> np.ndarray:
+    """Relative pole changes of realize(seq') over SAMPLES corner perturbations seq' = seq (1 +- precision),
+    precision a scalar or one figure per block of seq."""
     if poles.size == 0:
         return np.zeros(0)
     rng = np.random.default_rng(0)
     signs = rng.choice([-1.0, 1.0], (SAMPLES, *np.shape(seq)))
+    precision = np.broadcast_to(np.asarray(precision, dtype=float), (np.shape(seq)[0],))[:, None, None]
     worst = np.zeros(poles.size)
     scale = np.maximum(np.abs(poles), np.finfo(float).tiny)
     for sign in signs:
@@ -379,7 +410,11 @@ def svd_realization(seq, p: int, rank: int | None = None, rtol: float | None = N
 def conditioning(data, p: int, static: bool = False, method: str = "hankel", rank: int | None = None,
                  rtol: float | None = None, report_it: bool = True) -> Conditioning:
     """The conditioning of the model of degree p from `data`: cond(S0) balanced per mode and the
-    estimated relative error of each pole for data of relative precision data.precision.
+    estimated relative error of each pole for the data's precision.
+
+    The precision is that of exactly the blocks the model is built from (`sequence_precision`):
+    Phi(0) .. Phi^(2p-1)(0+) without the static condition, -int Phi dt and Phi(0) .. Phi^(2p-2)(0+)
+    with it, each block's own figure from `data.markov_precision` and `data.static_precision`.
 
     Displaying it (a notebook does) reports the data set: later builds from the same numbers do not
     warn again (report_it=False leaves that alone).  `build_model` stores the same in
@@ -387,19 +422,22 @@ def conditioning(data, p: int, static: bool = False, method: str = "hankel", ran
     """
     p = check_order(p)
     seq = markov_sequence(data, p, static)
+    prec = sequence_precision(data, p, static)
+    used = dict(precision=float(prec.max()) if prec.size else data.precision,
+                sequence_precision=tuple(prec.tolist()))
     if p == 0:
-        cond = Conditioning(data.source, 0, static, method, 0, 1.0, data.precision, np.zeros(0))
+        cond = Conditioning(data.source, 0, static, method, 0, 1.0, pole_error=np.zeros(0), **used)
     elif method == "svd":
         F, _, _, s = svd_realization(seq, p, rank, rtol)
         r = F.shape[0]
-        cond = Conditioning(data.source, p, static, method, r, float(s[0] / s[r - 1]), data.precision,
-                            _pole_error(seq, p, data.precision, lambda x: svd_realization(x, p, rank=r)[0],
-                                        np.linalg.eigvals(F)))
+        cond = Conditioning(data.source, p, static, method, r, float(s[0] / s[r - 1]),
+                            pole_error=_pole_error(seq, p, prec, lambda x: svd_realization(x, p, rank=r)[0],
+                                                   np.linalg.eigvals(F)), **used)
     else:
         F, _, _, c = partial_realization(seq, p)
-        cond = Conditioning(data.source, p, static, method, F.shape[0], float(c), data.precision,
-                            _pole_error(seq, p, data.precision, lambda x: _balanced_transition(x, p),
-                                        np.linalg.eigvals(F)))
+        cond = Conditioning(data.source, p, static, method, F.shape[0], float(c),
+                            pole_error=_pole_error(seq, p, prec, lambda x: _balanced_transition(x, p),
+                                                   np.linalg.eigvals(F)), **used)
     if report_it and cond.ill_conditioned:
         _REPORTED.add(data_fingerprint(data))
     return cond

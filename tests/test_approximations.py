@@ -68,9 +68,9 @@ def test_era_on_a_two_state_kernel_refuses_what_the_samples_cannot_give():
     single = aw.StateSpaceModel(A2=np.zeros((1, 1)), A1=np.zeros((1, 1)), A0=np.ones((1, 1)),
                                 F=-np.ones((1, 1)), G=np.ones((1, 1)), H=np.ones((1, 1)))
     tt = 0.1 * np.arange(60)
-    with pytest.raises(ValueError, match="negative real axis"):
-        ap.era(tt, single.response_to_t2(tt), 2, one)
-    with pytest.raises(ValueError, match="exceeds the rank 0 .* at most 0 states"):
+    with pytest.raises(ValueError, match="exceeds the numerical rank 1 .* round-off below 1e-10"):
+        ap.era(tt, single.response_to_t2(tt), 2, one)     # the second singular value is 2e-11 of the first
+    with pytest.raises(ValueError, match="exceeds the numerical rank 0 .* at most 0 states"):
         ap.era(tt, np.zeros((tt.size, 1, 1)), 1, one)          # no memory at all
     fit = ap.era(tt, single.response_to_t2(tt), 1, one)
     np.testing.assert_allclose(fit.poles(), [-1.0], rtol=1e-9)

@@ -250,3 +250,16 @@ def test_lattice_frequency_route_against_time_route(lattice_route):
         asymptotic.fit(k, A, n_markov=2)
     # A(0) of this table is the horseshoe solution: -int Phi is the time route's.
     assert rel(r.data.minus_int_phi - r.data.A0, time_route.minus_int_phi - time_route.A0) < 1e-12
+
+
+def test_fit_passes_the_precision_of_each_markov_parameter(slow_model):
+    """The AeroData of the frequency route carries each fitted parameter's own error estimate, and
+    -int Phi = A0 - A(0) that of A0 (the table's own error at k = 0 is not known to the fit)."""
+    k = np.linspace(0.0, 50.0, 401)
+    r = asymptotic.fit(k, slow_model.frequency_response(k), n_markov=4)
+    expected = [max(r.relative_error[f"Phi^({n})(0+)"], np.finfo(float).eps) for n in range(4)]
+    np.testing.assert_allclose(r.data.markov_precision, expected)
+    assert r.data.markov_precision[0] < r.data.markov_precision[3]
+    scale = np.abs(r.data.minus_int_phi).max()
+    assert r.data.static_precision == pytest.approx(max(r.error["A0"].max() / scale, np.finfo(float).eps))
+    assert r.data.precision == max(*r.data.markov_precision, r.data.static_precision)

@@ -345,3 +345,178 @@ def test_bad_calls_name_their_parameter(table1, call, name):
     with pytest.raises((ValueError, TypeError), match=rf"\b{name}\b") as info:
         call(table1)
     assert type(info.value) in (ValueError, TypeError)
+
+
+# Issue 13, left: a precision for each Markov parameter.
+def per_parameter_data(static_precision=None):
+    """Exact data of a known stable 4-state system (m = 2), each Markov parameter of its own precision."""
+    rng = np.random.default_rng(1)
+    F = np.zeros((4, 4))
+    F[:2, :2] = np.diag([-0.3, -0.8])
+    F[2:, 2:] = [[-1.5, -0.7], [0.7, -1.5]]
+    G, H = rng.normal(size=(4, 2)), rng.normal(size=(2, 4))
+    markov = np.array([H @ np.linalg.matrix_power(F, n) @ G for n in range(4)])
+    z = np.zeros((2, 2))
+    data = aw.AeroData(z, z, z, markov, minus_int_phi=H @ np.linalg.solve(F, G),   # Eq. (28): H F^-1 G
+                       markov_precision=(1e-8, 1e-7, 1e-6, 1e-5), static_precision=static_precision)
+    return data, np.linalg.eigvals(F)
+
+
+@pytest.mark.parametrize("static", [False, True])
+def test_pole_error_estimate_with_per_parameter_precision_covers_the_true_error(static):
+    """Perturb each block of the sequence the model uses within its own precision (200 random draws
+    inside the box): the estimate covers the worst pole error seen, is within 3x of it, and is sharper
+    than the estimate from one precision for all (the largest)."""
+    data, exact = per_parameter_data(static_precision=1e-9)
+    est = aw.realization.conditioning(data, 2, static, report_it=False)
+    used = aw.realization.sequence_precision(data, 2, static)
+    assert est.sequence_precision == tuple(used) and est.precision == used.max()
+    seq = aw.realization.markov_sequence(data, 2, static)
+    ref = aw.build_model(data, 2, static).poles()
+    np.testing.assert_allclose(np.sort_complex(ref), np.sort_complex(exact), rtol=1e-9)
+    rng = np.random.default_rng(2)
+    worst = 0.0
+    for _ in range(200):
+        moved = seq * (1 + used[:, None, None] * rng.uniform(-1, 1, seq.shape))
+        F = aw.realization.partial_realization(moved, 2)[0]
+        poles = aw.realization.match_poles(ref, np.linalg.eigvals(F))
+        worst = max(worst, np.max(np.abs(poles - ref) / np.abs(ref)))
+    assert worst <= est.error <= 3 * worst, (worst, est.error)
+    uniform = aw.realization.conditioning(data.replace(precision=used.max()), 2, static, report_it=False)
+    assert uniform.error > 2 * est.error
+
+
+def test_conditioning_uses_the_precision_of_exactly_the_parameters_the_model_uses():
+    data, _ = per_parameter_data(static_precision=1e-9)
+    np.testing.assert_array_equal(aw.realization.sequence_precision(data, 1), [1e-8, 1e-7])
+    np.testing.assert_array_equal(aw.realization.sequence_precision(data, 1, True), [1e-9, 1e-8])
+    np.testing.assert_array_equal(aw.realization.sequence_precision(data, 2, True), [1e-9, 1e-8, 1e-7, 1e-6])
+    p1 = aw.realization.conditioning(data, 1, report_it=False)
+    # a worse Phi'''(0+), which p = 1 does not use, leaves its estimate alone and moves that of p = 2
+    worse = data.replace(markov_precision=(1e-8, 1e-7, 1e-6, 1e-2))
+    assert aw.realization.conditioning(worse, 1, report_it=False).error == p1.error
+    assert (aw.realization.conditioning(worse, 2, report_it=False).error
+            > 10 * aw.realization.conditioning(data, 2, report_it=False).error)
+    assert "Phi^(0) .. Phi^(3) of relative precision 1e-08 (Phi^(0)) to 1e-05 (Phi^(3))" in str(
+        aw.realization.conditioning(data, 2, report_it=False))
+    assert "-int Phi .. Phi^(2) of relative precision 1e-09 (-int Phi) to 1e-06 (Phi^(2))" in str(
+        aw.realization.conditioning(data, 2, True, report_it=False))
+
+
+def test_a_scalar_precision_still_applies_to_every_number(table1):
+    assert table1.precision == 5e-5
+    assert table1.markov_precision == (5e-5,) * 4 and table1.static_precision == 5e-5
+    assert "with data of relative precision 5e-05" in str(aw.realization.conditioning(table1, 1, report_it=False))
+    z = np.zeros((1, 1))
+    old = aw.AeroData(z, z, z, [[[1.0]], [[-0.5]]], None, (), "coursework", 1e-3)     # positional, as before
+    assert old.markov_precision == (1e-3, 1e-3) and old.static_precision is None
+    assert aw.AeroData(z, z, z, [[[1.0]]]).precision == np.finfo(float).eps           # exact by default
+    data, _ = per_parameter_data()
+    assert data.precision == 1e-5 and data.static_precision == 1e-5                   # the largest given
+    assert data.replace(precision=1e-3).markov_precision == (1e-3,) * 4               # one figure for all
+    assert data.replace(markov=data.markov[:2]).markov_precision == (1e-8, 1e-7)      # fewer keep theirs
+    with pytest.raises(ValueError, match="markov_precision"):
+        data.replace(markov=np.concatenate([data.markov, data.markov]))
+
+
+@pytest.mark.parametrize("bad, match", [((1e-3,) * 3, "one relative precision per Markov parameter"),
+                                        ((1e-3, 1e-3, 0.0, 1e-3), r"markov_precision\[2\]"),
+                                        ((1e-3, 1e-3, 2.0, 1e-3), r"markov_precision\[2\]"),
+                                        ((1e-3, np.nan, 1e-3, 1e-3), "markov_precision"),
+                                        ("small", "markov_precision")])
+def test_bad_markov_precision_is_refused_naming_it(bad, match):
+    data, _ = per_parameter_data()
+    with pytest.raises(ValueError, match=match):
+        data.replace(markov_precision=bad)
+
+
+def test_static_precision_without_minus_int_phi_is_refused():
+    z = np.zeros((1, 1))
+    with pytest.raises(ValueError, match="static_precision"):
+        aw.AeroData(z, z, z, [[[1.0]]], static_precision=1e-3)
+    with pytest.raises(ValueError, match="static_precision"):
+        aw.AeroData(z, z, z, [[[1.0]]], minus_int_phi=z, static_precision=-1.0)
+
+
+def test_lattice_data_carry_the_error_of_each_markov_parameter():
+    wing = aw.vlm.RectangularWing(chord=2.0, semispan=6.0, nc=10, ns=15)
+    res = aw.vlm.lattice_result(wing, aw.modes.paper_modes(), n_markov=4, max_error=np.inf)
+    data = res.data
+    np.testing.assert_allclose(data.markov_precision, np.clip(res.markov_errors(), np.finfo(float).eps, 0.5))
+    # -int Phi = A0 - Q_st: the error of A0 over the size of -int Phi (Q_st is a direct solve)
+    assert data.static_precision == pytest.approx(res.errors[2].max() / np.abs(data.minus_int_phi).max())
+    assert data.precision == max(*data.markov_precision, data.static_precision)
+    assert data.markov_precision[0] < data.markov_precision[-1]
+    two = res.truncated(2)
+    assert two.markov_precision == data.markov_precision[:2] and two.static_precision == data.static_precision
+    assert two.precision == max(*data.markov_precision[:2], data.static_precision)
+
+
+# Issue 14, left: the interface's last points.
+def test_poles_are_complex_and_in_one_order_for_every_model(table1):
+    data = aw.theodorsen.airfoil_aero_data(0.0, 4)
+    real_poles = aw.build_model(data, 2, method="svd")
+    assert np.all(real_poles.poles().imag == 0) and real_poles.poles().dtype == complex
+    assert aw.build_model(data, 0).poles().dtype == complex
+    for key, printed in aw.paper.table2().items():
+        poles = printed.poles()
+        assert poles.dtype == complex
+        np.testing.assert_array_equal(poles, aw.model.order_poles(printed.lam))
+        # the order of every model: decreasing real part, positive imaginary part first in a pair
+        assert np.all(np.diff(poles.real) <= 0), key
+        pairs = np.flatnonzero((np.diff(poles.real) == 0) & (poles.imag[:-1] != 0))
+        assert np.all(poles.imag[pairs] > 0), key
+        rebuilt = aw.StateSpaceModel(A2=printed.A2, A1=printed.A1, A0=printed.A0, F=printed.F, G=printed.G,
+                                     H=printed.H)
+        np.testing.assert_allclose(poles, rebuilt.poles(), rtol=1e-12)
+
+
+@pytest.mark.parametrize("arg, value, match", [
+    ("t", "0 1 2", "t must be an array of real numbers"),
+    ("t", np.zeros((4, 1)), "t must be a 1-D array"),
+    ("t", [0.0, 0.1, np.nan, 0.3], "t has a non-finite entry"),
+    ("t", [0.3, 0.2, 0.1, 0.0], "t must be at least two increasing"),
+    ("t", [0.0, 0.1, 0.3, 0.4], "uniformly spaced"),
+    ("t", [0.0], "at least two"),
+    ("q", np.zeros((4, 2)), r"q must have shape \(len\(t\), m\) = \(4, 3\)"),
+    ("q", np.zeros(4), r"q must have shape .* got shape \(4,\)"),
+    ("qd", np.full((4, 3), np.inf), "qd has a non-finite entry"),
+    ("qdd", np.zeros((4, 3), complex), "qdd must be real"),
+    ("qdd", [["a"] * 3] * 4, "qdd must be an array of real numbers"),
+])
+def test_simulate_validates_its_inputs_naming_them(table1, arg, value, match):
+    model = aw.build_model(table1.replace(precision=1e-15), 1)
+    kw = dict(t=0.1 * np.arange(4), q=np.zeros((4, 3)), qd=np.zeros((4, 3)), qdd=np.zeros((4, 3)))
+    kw[arg] = value
+    with pytest.raises(ValueError, match=match):
+        aw.model.simulate(model, **kw)
+    with pytest.raises(TypeError, match="model must be"):
+        aw.model.simulate("model", **dict(kw, **{arg: np.zeros((4, 3)) if arg != "t" else 0.1 * np.arange(4)}))
+
+
+def test_state_matrix_with_singular_virtual_mass_is_a_clear_error(table1):
+    """A mass matrix (not positive definite) that the virtual mass -nu A2 cancels in one direction."""
+    model = aw.build_model(table1.replace(precision=1e-15), 1)
+    for nu in (1.0, 0.25):
+        mass = nu * model.A2 + np.diag([1.0, 2.0, 0.0])          # M - nu A2 = diag(1, 2, 0)
+        with pytest.raises(ValueError, match=rf"M - nu A2 is singular .* nu = {nu:g}"):
+            aw.aeroelastic.state_matrix(model, mass, stiffness=np.eye(3), nu=nu)
+    A = aw.aeroelastic.state_matrix(model, [1.0, 2.0, 0.3], stiffness=np.eye(3), nu=1.0)
+    assert A.shape == (9, 9) and np.all(np.isfinite(A))
+
+
+def test_era_above_the_numerical_rank_or_unstable_says_so():
+    """A one-pole kernel: two states exceed its numerical rank (the second singular value is round-off);
+    a kernel with a growing mode gives an unstable model, returned with an IllConditionedWarning."""
+    one = aw.AeroData(A2=[[0.0]], A1=[[0.0]], A0=[[1.0]], markov=[[[1.0]]], source="one pole")
+    t = 0.1 * np.arange(60)
+    for pole in (-1.0, 0.2):
+        kernel = aw.StateSpaceModel(A2=np.zeros((1, 1)), A1=np.zeros((1, 1)), A0=np.ones((1, 1)),
+                                    F=np.full((1, 1), pole), G=np.ones((1, 1)), H=np.ones((1, 1)))
+        with pytest.raises(ValueError, match="exceeds the numerical rank 1"):
+            aw.approximations.era(t, kernel.response_to_t2(t), 2, one)
+    with pytest.warns(aw.IllConditionedWarning, match=r"ERA at 1 states gives unstable poles \[0\.2"):
+        growing = aw.approximations.era(t, kernel.response_to_t2(t), 1, one)
+    assert not growing.is_stable()
+    with pytest.raises(ValueError, match="rtol must be"):
+        aw.approximations.era(t, kernel.response_to_t2(t), 1, one, rtol=-1)

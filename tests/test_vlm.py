@@ -220,9 +220,11 @@ def test_models_from_our_data(nc, ns):
     """As in the paper: p = 1 stable, p = 1 with the static condition unstable, p = 2 with it stable.
 
     p = 2 without it, by Eq. (19), is stable on some grids and not on others: the sixth Hankel
-    singular value (about 1e-6 of the first) lies below the Markov parameters' precision (1e-3),
-    so one pole is noise.  Truncating S0 at that precision (method='svd', the paper's footnote)
-    gives stable models on every grid.
+    singular value (about 1e-6 of the first) lies below the precision of the Markov parameters it
+    uses (2e-3 for Phi^(3)(0+)), so one pole is noise.  Truncating S0 at that precision (method='svd',
+    the paper's footnote) gives stable models on every grid for p = 2 and 3.  p = 1 uses only
+    Phi(0) and Phi'(0+) (or -int Phi and Phi(0)), known to 2e-5 or better: it keeps its three
+    states, so it is the Hankel model, and with the static condition unstable, as in the paper.
     """
     result = vlm.lattice_result(vlm.RectangularWing(2.0, 6.0, nc, ns), aw.modes.paper_modes(), n_markov=6)
     data = result.data
@@ -231,10 +233,12 @@ def test_models_from_our_data(nc, ns):
         assert not aw.build_model(data, 1, static=True).is_stable()
         assert aw.build_model(data, 2, static=True).is_stable()
         sv = aw.build_model(data, 2).hankel_sv
-    assert sv[-1] / sv[0] < data.precision
+    assert sv[-1] / sv[0] < aw.realization.sequence_precision(data, 2).max()
     for p in (1, 2, 3):
         for static in (False, True):
-            assert aw.build_model(data, p, static, method="svd").is_stable(), (p, static)
+            svd = aw.build_model(data, p, static, method="svd")
+            assert svd.is_stable() == ((p, static) != (1, True)), (p, static)
+            assert svd.order == 3 or p > 1, (p, static, svd.order)         # p = 1: its full rank
     # The differentiation supports six Markov parameters on these grids (Phi^(5) to better than 10 %).
     assert result.relative_error["Phi^(5)(0+)"] < 0.1
     assert result.supported_markov(0.1) == 6

@@ -35,6 +35,15 @@ from .fits import WINDOWS, derivatives_at_zero
 
 __all__ = ["derivatives_at_zero", "richardson", "aero_data", "lattice_result", "LatticeResult", "WINDOWS"]
 
+EXACT = float(np.finfo(float).eps)
+
+
+def _static_precision(error_A0, minus_int_phi) -> float:
+    """Relative precision of -int Phi = A0 - Q_st: the absolute error of A0 over max |-int Phi|."""
+    scale = np.abs(minus_int_phi).max()
+    return float(min(max(np.max(error_A0) / scale if scale > 0 else EXACT, EXACT), 0.5))
+
+
 def richardson(coarse, fine, ratio: float = 2.0, order: int = 1):
     """Extrapolate to dt -> 0 two estimates with an O(dt^order) error, dt_coarse = ratio dt_fine."""
     from .. import validation as _v
@@ -107,12 +116,15 @@ class LatticeResult:
         return int(np.sum(np.cumprod(ok)))
 
     def truncated(self, n_markov: int) -> AeroData:
-        """The data with only the first n_markov Markov parameters, `precision` the largest of their errors."""
+        """The data with only the first n_markov Markov parameters (each with its own precision, and
+        `precision` the largest of theirs and that of -int Phi)."""
         if isinstance(n_markov, bool) or not isinstance(n_markov, (int, np.integer)) \
                 or not 1 <= n_markov <= self.n_markov:
             raise ValueError(f"n_markov must be a whole number from 1 to {self.n_markov}; got {n_markov!r}")
-        prec = float(max(self.markov_errors()[:n_markov].max(), np.finfo(float).eps))
-        return self.data.replace(markov=self.data.markov[:n_markov], precision=prec)
+        mprec = self.data.markov_precision[:n_markov]
+        sprec = self.data.static_precision
+        return self.data.replace(markov=self.data.markov[:n_markov], markov_precision=mprec,
+                                 static_precision=sprec, precision=max(*mprec, sprec))
 
     @cached_property
     def operators(self):
@@ -138,7 +150,10 @@ def lattice_result(lattice, modes, n_markov: int = 4, max_error: float = 0.1, wi
     estimates and the lattice.  Raises ValueError if the estimated error of a requested Markov
     parameter exceeds max_error (relative to its largest entry): the response does not support that
     many (max_error=inf accepts any; then `supported_markov()` says how many are good).  The data's
-    `precision` is the largest estimated error of its Markov parameters.
+    `markov_precision` are the estimated relative errors of its Markov parameters (from eps to 0.5);
+    its `static_precision`, that of -int Phi = A0 - Q_st, is the estimated error of A0 relative to
+    the largest entry of -int Phi: the horseshoe solution Q_st is the march's own t -> inf limit,
+    solved directly, so its error is round-off.  `precision` is the largest of them.
     Cost: one factorisation, a march of about 4 / dx steps, 6 polynomial fits.
     """
     from .. import validation as _v
@@ -196,7 +211,8 @@ def lattice_result(lattice, modes, n_markov: int = 4, max_error: float = 0.1, wi
         A2=A2, A1=A1, A0=A0, markov=est[3:], minus_int_phi=A0 - r["steady"],
         mode_names=tuple(mo.name for mo in modes),
         source=f"vortex lattice {lattice!r}",
-        precision=float(max(rel[3:].max(), np.finfo(float).eps)),
+        markov_precision=tuple(np.clip(rel[3:], EXACT, 0.5).tolist()),
+        static_precision=_static_precision(err[2], A0 - r["steady"]),
         meta={"producer": "aeroworkbook.vlm.lattice_result", "lattice": repr(lattice),
               "n_markov": int(n_markov), "windows": tuple(float(T) for T in windows)},
     )
