@@ -194,6 +194,9 @@ class AeroData:
         if unknown:
             raise ValueError(f"unknown AeroData fields {sorted(unknown)}; known: {sorted(fields)}")
         if "precision" in changes:
+            if changes["precision"] is None:
+                raise ValueError("precision must be a relative precision in (0, 1); got None (replace "
+                                 "markov_precision and static_precision to change the per-parameter figures)")
             fields.update(markov_precision=None, static_precision=None)
         if "markov" in changes and "markov_precision" not in changes and fields["markov_precision"] is not None:
             mk = np.asarray(changes["markov"])

@@ -99,6 +99,9 @@ def main(verbose: bool = False) -> dict:
         lambda v: table1.replace(markov=v))
     add("AeroData", "mode_names", ["xyz", ("a", "b"), (1, 2, 3), 5], lambda v: table1.replace(mode_names=v))
     add("AeroData", "precision", NUM + [0.0, 2.0], lambda v: table1.replace(precision=v))
+    add("AeroData", "markov_precision", [v for v in NUM if v is not None] + [[1e-3] * 3, [1e-3, 0.0, 1e-3, 1e-3], [[1e-3] * 4]],
+        lambda v: table1.replace(markov_precision=v))
+    add("AeroData", "static_precision", [v for v in NUM if v is not None] + [0.0, 2.0], lambda v: table1.replace(static_precision=v))
     add("AeroData", "A2", [np.zeros((0, 0))], lambda v: aw.AeroData(v, v, v, np.zeros((1, 0, 0))))
     add("AeroData.asymptotic_series", "n_terms", [v for v in COUNT0 if v is not None], lambda v: table1.asymptotic_series(k_ok, v))
     add("AeroData.nonmemory_response", "k", KARR, lambda v: table1.nonmemory_response(v))
@@ -183,6 +186,8 @@ def main(verbose: bool = False) -> dict:
     add("state_matrix", "masses", ["abc", [1, 2], [1 + 1j, 1, 1], [math.nan, 1, 1], [-1, 1, 1]],
         lambda v: aw.aeroelastic.state_matrix(model, v, [0.1, 0.2, 0.3]))
     add("state_matrix", "nu", NUM + [-1.0], lambda v: aw.aeroelastic.state_matrix(model, [1, 1, 1], [1, 2, 3], nu=v))
+    add("state_matrix", "masses", [model.A2 + np.diag([1.0, 1.0, 0.0])],
+        lambda v: aw.aeroelastic.state_matrix(model, v, stiffness=np.eye(3), nu=1.0))     # M - nu A2 singular
     add("ModalSystem.flutter_state_space", "model", [None, "m", table1],
         lambda v: system.flutter_state_space(v))
     # approximations

@@ -417,6 +417,8 @@ def test_a_scalar_precision_still_applies_to_every_number(table1):
     assert data.replace(markov=data.markov[:2]).markov_precision == (1e-8, 1e-7)      # fewer keep theirs
     with pytest.raises(ValueError, match="markov_precision"):
         data.replace(markov=np.concatenate([data.markov, data.markov]))
+    with pytest.raises(ValueError, match="precision must be .* got None"):
+        table1.replace(precision=None)                       # not a silent "exact"
 
 
 @pytest.mark.parametrize("bad, match", [((1e-3,) * 3, "one relative precision per Markov parameter"),
