@@ -4,10 +4,11 @@ Bad inputs, generated (wrong types and shapes, NaN and infinity, negative, zero 
 where real is meant), give a ValueError or TypeError that names the parameter: never another exception,
 a NaN result or a hang.  Valid inputs keep the invariants of the method: the Markov parameters are matched
 (Eq. 17), the poles do not move when a mode changes units, the realization of a known stable system gives
-back its poles, a defective F (a repeated pole) is handled.
+back its poles, a defective F (a repeated pole) is handled, the pole-error estimate depends on the
+precisions of exactly the Markov parameters a model uses.
 
 Profiles: "ci" (the default: few examples, derandomized, well under a minute on two cores) and "long"
-(thousands of examples): HYPOTHESIS_PROFILE=long python -m pytest tests/test_properties.py -p no:nbval
+(thousands of examples): HYPOTHESIS_PROFILE=long python -m pytest tests/test_properties.py
 """
 
 import math
@@ -113,6 +114,31 @@ def test_weighting_pattern_bad_t(t):
 def test_aerodata_bad_matrix(field, value):
     assume(not (field == "minus_int_phi" and value is None))   # None: no static condition, valid
     named_error(field, lambda: TABLE1.replace(**{field: value}))
+
+
+out_of_unit = st.one_of(st.floats(max_value=0.0, allow_nan=False, allow_infinity=False),
+                       st.floats(min_value=1.0, allow_nan=False, allow_infinity=False))
+
+
+def bad_precisions(n=4):
+    """n relative precisions with one entry outside (0, 1), non-finite or complex; or the wrong length; or text."""
+    base = st.lists(st.floats(1e-12, 0.5), min_size=n, max_size=n)
+    return st.one_of(
+        st.tuples(base, st.integers(0, n - 1), st.one_of(not_finite, out_of_unit, complex_number)).map(
+            lambda a: _put(a[0], a[1], a[2])),
+        st.integers(0, 8).filter(lambda k: k != n).map(lambda k: [1e-3] * k),
+        st.text(min_size=1, max_size=5),
+    )
+
+
+@given(bad_precisions())
+def test_aerodata_bad_markov_precision(value):
+    named_error("markov_precision", lambda: TABLE1.replace(markov_precision=value))
+
+
+@given(st.one_of(not_finite, complex_number, out_of_unit, wrong_type.filter(lambda v: v is not None)))
+def test_aerodata_bad_static_precision(value):
+    named_error("static_precision", lambda: TABLE1.replace(static_precision=value))
 
 
 @given(bad_positive, st.sampled_from(["chord", "semispan"]))
@@ -263,3 +289,22 @@ def test_defective_F_is_handled(size, a, seed):
 def test_frequency_response_of_valid_k_is_finite(k):
     assert np.all(np.isfinite(MODEL.frequency_response(k)))
     assert np.all(np.isfinite(aw.theodorsen.C(k)))
+
+
+@given(systems, st.lists(st.floats(-12, -2), min_size=6, max_size=6), st.floats(-12, -2))
+def test_pole_error_estimate_uses_only_the_parameters_the_model_uses(case, log_markov, log_static):
+    """The estimate of p (with or without the static condition) depends on the precisions of exactly the
+    blocks of its sequence: changing those of the others leaves it alone."""
+    seed, m, p = case
+    assume(p <= 2)
+    F, G, H = random_stable_system(np.random.default_rng(seed), m * p, m)
+    data = exact_data(F, G, H, 6).replace(markov_precision=10.0 ** np.array(log_markov),
+                                          static_precision=10.0 ** log_static)
+    for static in (False, True):
+        used = aw.realization.required_markov(p, static)
+        others = tuple(data.markov_precision[:used]) + (0.25,) * (6 - used)
+        moved = data.replace(markov_precision=others, static_precision=data.static_precision if static else 0.25)
+        a = aw.realization.conditioning(data, p, static, report_it=False)
+        b = aw.realization.conditioning(moved, p, static, report_it=False)
+        assert a.sequence_precision == b.sequence_precision
+        np.testing.assert_array_equal(a.pole_error, b.pole_error)
