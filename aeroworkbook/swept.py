@@ -13,7 +13,7 @@ structure (a coarse beam model), its modes tabulated on a structural grid, and i
 
 Nothing here is the paper's: it is a worked example of the paper's method on a wing a reader might
 bring.  The DLM tables are computed by ``python scripts/make_swept_wing_data.py`` (PanelAero, the
-extra ``[dlm]``, a few minutes) and shipped in aeroworkbook/data, each with a fingerprint of the
+extra ``[dlm]``, about 25 minutes) and shipped in aeroworkbook/data, each with a fingerprint of the
 modes it was computed for; `dlm_table` refuses a table whose modes are not today's.
 """
 

@@ -1,7 +1,7 @@
 """Regenerate aeroworkbook/data/swept_wing_dlm_NCxNS.json: A(k) of notebook 12's wing by PanelAero's DLM.
 
     pip install 'aeroworkbook[dlm]'
-    python scripts/make_swept_wing_data.py          # about 15 minutes on two cores
+    python scripts/make_swept_wing_data.py          # about 25 minutes on two cores (most of it the finest grid)
 
 The wing, flap and modes of `aeroworkbook.swept` at Mach 0 and the reduced frequencies
 `swept.DLM_K` (k = 0 to 14), on each grid of `swept.GRIDS`, with the quartic kernel, written in the

@@ -144,3 +144,26 @@ def test_the_state_equation_flutters_where_p_k_says():
     ss = system.flutter_state_space(model, U_max=4.0, n_scan=41)
     assert abs(ss.speed / pk.speed - 1) < 0.01, (pk, ss)
     assert abs(ss.frequency / pk.frequency - 1) < 0.02, (pk, ss)
+
+
+@pytest.mark.parametrize("grid", swept.GRIDS)
+def test_the_frequency_route_refuses_the_dlm_tables(grid):
+    # The DLM's high-frequency data are not the series (23): fitted at k >= 5, their A0 term is tens
+    # of times their A2 term.  The fits agree with one another to about 10 % all the same, so only
+    # the series' own shape can tell; the fit must say so instead of returning Markov parameters.
+    from aeroworkbook import asymptotic
+
+    for n_markov in (1, 2, 4):
+        with pytest.raises(ValueError, match="does not follow the asymptotic series"):
+            asymptotic.fit(swept.dlm_table(grid), n_markov=n_markov)
+
+
+def test_the_strip_table_with_noise():
+    clean, noisy = swept.strip_table(k_max=20.0), swept.strip_table(k_max=20.0, noise=1e-6, seed=3)
+    np.testing.assert_array_equal(clean.k, noisy.k)
+    assert clean.k[-1] <= 20.0
+    rel = np.abs(noisy.A - clean.A).max(axis=(1, 2)) / np.abs(clean.A).max(axis=(1, 2))
+    assert 1e-7 < rel.max() < 1e-5
+    assert np.all(noisy.A[0].imag == 0)
+    with pytest.raises(ValueError, match="noise"):
+        swept.strip_table(noise=-1.0)
