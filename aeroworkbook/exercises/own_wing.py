@@ -46,23 +46,23 @@ tip_washout = Exercise(
 def _supported():
     from .. import swept
 
-    return (swept.frequency_route(noise=1e-8, max_error=1e6).supported(),
-            swept.frequency_route(max_error=1e6).supported(),
-            swept.frequency_route(noise=1e-6, max_error=1e6).supported())
+    return (swept.frequency_route(k_max=20.0, noise=1e-10, max_error=1e6).supported(),
+            swept.frequency_route(noise=1e-10, max_error=1e6).supported(),
+            swept.frequency_route(k_max=20.0, max_error=1e6).supported())
 
 
 route_with_noise = Exercise(
     NOTEBOOK, "route_with_noise",
-    "Strip theory's table to k = 100 with random relative errors of 1e-8 (swept.strip_table(noise=1e-8)): how many "
-    "Markov parameters, from Phi(0) on, does the frequency route support to 10 % "
-    "(aw.asymptotic.fit(table, n_markov=4, max_error=1e6).supported())? A whole number.",
+    "Strip theory's table only to k = 20, with random relative errors of 1e-10 "
+    "(swept.strip_table(k_max=20, noise=1e-10)): how many Markov parameters, from Phi(0) on, does the frequency route "
+    "support to 10 % (aw.asymptotic.fit(table, n_markov=4, max_error=1e6).supported())? A whole number.",
     WholeNumber(), lambda: _supported()[0],
-    lambda ref: (f"{ref}: relative errors of 1e-8 leave {ref} of the four; the exact table supports "
-                 f"{_supported()[1]}, errors of 1e-6 leave {_supported()[2]}. The DLM's own grids differ by "
-                 "about 1e-2"),
-    "build the table with swept.strip_table(noise=1e-8), fit it with max_error=1e6 (so that the fit reports "
-    "instead of refusing) and call .supported() on the result",
-    lambda: [(_supported()[1], "that is the exact table's count: add the noise with swept.strip_table(noise=1e-8)"),
+    lambda ref: (f"{ref}: to k = 100 the same errors leave {_supported()[1]}, and the exact table to k = 20 supports "
+                 f"{_supported()[2]}: a shorter table gives the fits fewer points and none near k = infinity, "
+                 "where the coefficients are read off, so the same errors cost more"),
+    "build the table with swept.strip_table(k_max=20, noise=1e-10), fit it with max_error=1e6 (so that the fit "
+    "reports instead of refusing) and call .supported() on the result",
+    lambda: [(_supported()[1], "that is the count for the table to k = 100: stop it at k_max=20"),
              (4, "n_markov = 4 is what was asked for, not what the table supports: call .supported()")],
 )
 
@@ -78,26 +78,28 @@ def _flutter():
     return p1, p2
 
 
-own_wing_flutter_speed = Exercise(
-    NOTEBOOK, "own_wing_flutter_speed",
-    "The flutter speed of the wing in m/s from the state equation with the paper's third-order model with the "
-    "static condition (p = 1), built from the frequency route's data (swept.frequency_route().data), to 3 "
+own_wing_flutter_frequency = Exercise(
+    NOTEBOOK, "own_wing_flutter_frequency",
+    "The flutter frequency of the wing in Hz from the state equation with the paper's third-order model with the "
+    "static condition (p = 1), built from the frequency route's data (swept.frequency_route().data), to 4 "
     "significant figures.",
-    Number(3), lambda: _flutter()[0].speed * _speed_unit(),
-    lambda ref: (f"V_F = {ref:.1f} m/s (U_F = {_flutter()[0].speed:.4f}); the sixth-order model with the static "
-                 f"condition gives {_flutter()[1].speed * _speed_unit():.1f} m/s"),
-    "system.flutter_state_space(model, U_max=4.0) gives U = V / (b omega_ref); swept.airspeed(U) turns it into m/s",
-    lambda: [(_flutter()[0].speed, "that is U_F = V / (b omega_ref), dimensionless: convert with swept.airspeed"),
-             (_flutter()[1].speed * _speed_unit(), "that is the sixth-order model (p = 2); the question asks for "
-                                                   "p = 1"),
-             (_flutter()[0].speed * _speed_unit() / (2 * math.pi), "omega_ref is in rad/s: do not divide by 2 pi")],
+    Number(4), lambda: _flutter()[0].frequency * _reference_hz(),
+    lambda ref: (f"f_F = {ref:.2f} Hz (omega / omega_ref = {_flutter()[0].frequency:.4f}); the sixth-order model with "
+                 f"the static condition flutters at {_flutter()[1].frequency * _reference_hz():.2f} Hz"),
+    "system.flutter_state_space(model, U_max=4.0).frequency is omega / omega_ref; omega_ref is the torsion mode's, "
+    "swept.beam().frequencies[1] in rad/s",
+    lambda: [(_flutter()[0].frequency, "that is omega / omega_ref, dimensionless: multiply by the torsion frequency "
+                                       "in Hz"),
+             (_flutter()[0].frequency * _reference_hz() * 2 * math.pi, "that is rad/s: the question asks for Hz"),
+             (_flutter()[1].frequency * _reference_hz(), "that is the sixth-order model (p = 2); the question asks for "
+                                                         "p = 1")],
 )
 
 
-def _speed_unit() -> float:
+def _reference_hz() -> float:
     from .. import swept
 
-    return swept.airspeed(1.0)
+    return swept.beam().frequencies[1] / (2 * math.pi)
 
 
-EXERCISES = (tip_washout, route_with_noise, own_wing_flutter_speed)
+EXERCISES = (tip_washout, route_with_noise, own_wing_flutter_frequency)
