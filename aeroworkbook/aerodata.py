@@ -278,6 +278,19 @@ def relative_errors(estimates, errors) -> np.ndarray:
     return err.reshape(est.shape[0], -1).max(axis=1) / np.where(scale > 0, scale, 1.0)
 
 
+def clipped_precisions(rel) -> tuple:
+    """Relative errors as AeroData precisions: each at least eps and at most 0.5 (beyond that a number is
+    not known at all, and the conditioning says "more than 100 %" either way)."""
+    return tuple(np.clip(np.asarray(rel, dtype=float), EXACT, 0.5).tolist())
+
+
+def static_precision(error_A0, minus_int_phi) -> float:
+    """The relative precision of -int Phi = A0 - (the steady force) as far as its producer knows it: the
+    largest estimated error of A0 over max |-int Phi| (the steady force itself taken as exact)."""
+    scale = np.abs(minus_int_phi).max()
+    return clipped_precisions([np.max(error_A0) / scale if scale > 0 else 0.5])[0]
+
+
 def markov_support(rel_markov, max_error: float) -> tuple:
     """(too_large, supported) for the relative errors of Phi^(0)(0+), Phi^(1)(0+), ...:
     'Phi^(n)(0+) ~e%' for each one above max_error (empty text if none), and how many leading ones

@@ -49,7 +49,7 @@ from types import MappingProxyType
 import numpy as np
 from numpy.polynomial import chebyshev as cheb
 
-from .aerodata import AeroData, coefficient_names, markov_support, relative_errors
+from .aerodata import AeroData, clipped_precisions, coefficient_names, markov_support, relative_errors, static_precision
 from .gaf import GAFTable
 
 __all__ = ["fit", "AsymptoticFit", "WINDOWS", "DEGREE_OFFSETS", "taylor_at_zero"]
@@ -233,20 +233,14 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
     data = AeroData(
         A2=A2, A1=A1, A0=A0, markov=est[3:], minus_int_phi=None if steady is None else A0 - steady,
         mode_names=table.mode_names, source=f"asymptotic series (23) fitted to {code}",
-        markov_precision=tuple(np.clip(rel[3:], np.finfo(float).eps, 0.5).tolist()),
-        static_precision=None if steady is None else _static_precision(err[2], A0 - steady),
+        markov_precision=clipped_precisions(rel[3:]),
+        # -int Phi = A0 - A(0): the fit knows the error of A0, not the table's own error at k = 0
+        static_precision=None if steady is None else static_precision(err[2], A0 - steady),
         meta={"producer": "aeroworkbook.asymptotic.fit", "k_max": float(table.k[-1]), "windows": tuple(windows),
               "degree_offsets": tuple(offsets)},
     )
     return AsymptoticFit(data=data, error=dict(zip(names, err)), relative_error=dict(zip(names, rel.tolist())),
                          fits=tuple(fits), table=table)
-
-
-def _static_precision(error_A0, minus_int_phi) -> float:
-    """Relative precision of -int Phi = A0 - A(0) as far as the fit knows it: the error estimate of A0
-    over max |-int Phi| (the table's own error at k = 0 is not known here)."""
-    scale = np.abs(minus_int_phi).max()
-    return float(np.clip(np.max(error_A0) / scale if scale > 0 else 0.5, np.finfo(float).eps, 0.5))
 
 
 def _positive_floats(name, values) -> tuple:

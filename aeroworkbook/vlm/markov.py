@@ -30,19 +30,17 @@ from types import MappingProxyType
 
 import numpy as np
 
-from ..aerodata import AeroData, coefficient_names, markov_support, relative_errors
+from ..aerodata import (
+    AeroData,
+    clipped_precisions,
+    coefficient_names,
+    markov_support,
+    relative_errors,
+    static_precision,
+)
 from .fits import WINDOWS, derivatives_at_zero
 
 __all__ = ["derivatives_at_zero", "richardson", "aero_data", "lattice_result", "LatticeResult", "WINDOWS"]
-
-EXACT = float(np.finfo(float).eps)
-
-
-def _static_precision(error_A0, minus_int_phi) -> float:
-    """Relative precision of -int Phi = A0 - Q_st: the absolute error of A0 over max |-int Phi|."""
-    scale = np.abs(minus_int_phi).max()
-    return float(min(max(np.max(error_A0) / scale if scale > 0 else EXACT, EXACT), 0.5))
-
 
 def richardson(coarse, fine, ratio: float = 2.0, order: int = 1):
     """Extrapolate to dt -> 0 two estimates with an O(dt^order) error, dt_coarse = ratio dt_fine."""
@@ -211,8 +209,8 @@ def lattice_result(lattice, modes, n_markov: int = 4, max_error: float = 0.1, wi
         A2=A2, A1=A1, A0=A0, markov=est[3:], minus_int_phi=A0 - r["steady"],
         mode_names=tuple(mo.name for mo in modes),
         source=f"vortex lattice {lattice!r}",
-        markov_precision=tuple(np.clip(rel[3:], EXACT, 0.5).tolist()),
-        static_precision=_static_precision(err[2], A0 - r["steady"]),
+        markov_precision=clipped_precisions(rel[3:]),
+        static_precision=static_precision(err[2], A0 - r["steady"]),
         meta={"producer": "aeroworkbook.vlm.lattice_result", "lattice": repr(lattice),
               "n_markov": int(n_markov), "windows": tuple(float(T) for T in windows)},
     )
