@@ -88,7 +88,16 @@ class AeroData:
         Relative precision of -int Phi dt (not given: `precision`).
         The three figures judge whether the Hankel matrix S0 is too ill-conditioned for the
         data (`realization.conditioning` uses those of exactly the parameters a model uses),
-        never change a result.
+        never change a result.  Used alone, a figure bounds every entry relative to itself
+        (as the rounding of a printed table does).
+    markov_error : (n, m, m) array or None
+        The estimated absolute error of every entry of every Phi^(n)(0+), from a producer that
+        has one (the lattice's and `asymptotic.fit`'s fits).  An entry far smaller than the
+        largest of its matrix usually has a far larger relative error, which a figure per
+        parameter cannot say: where given, the pole-error estimate moves each entry by its own
+        error, and `markov_precision` defaults to the largest error relative to the largest entry.
+    static_error : (m, m) array or None
+        The same for -int Phi dt.
     """
 
     A2: np.ndarray
@@ -102,6 +111,8 @@ class AeroData:
     meta: dict = field(default_factory=dict, compare=False)
     markov_precision: tuple | None = None
     static_precision: float | None = None
+    markov_error: np.ndarray | None = field(default=None, compare=False, repr=False)
+    static_error: np.ndarray | None = field(default=None, compare=False, repr=False)
 
     def __post_init__(self):
         A2 = _as_matrix("A2", self.A2, None)
@@ -126,9 +137,17 @@ class AeroData:
         names = _v.mode_names(self.mode_names, m)
         if not isinstance(self.source, str):
             raise ValueError(f"source must be a string; got {_v.show(self.source)}")
+        merr = None if self.markov_error is None else _errors("markov_error", self.markov_error, mk.shape)
+        serr = None if self.static_error is None else _errors("static_error", self.static_error, (m, m))
+        if serr is not None and mip is None:
+            raise ValueError("static_error is the error of -int Phi dt, but minus_int_phi is None")
         mprec = None if self.markov_precision is None else _precisions(self.markov_precision, mk.shape[0])
+        if mprec is None and merr is not None:
+            mprec = tuple(_summary(e, x) for e, x in zip(merr, mk))
         sprec = None if self.static_precision is None else _relative_precision("static_precision",
                                                                                self.static_precision)
+        if sprec is None and serr is not None:
+            sprec = _summary(serr, mip)
         if sprec is not None and mip is None:
             raise ValueError("static_precision is the precision of -int Phi dt, but minus_int_phi is None")
         if self.precision is not None:
@@ -138,7 +157,8 @@ class AeroData:
             prec = max(given) if given else EXACT
         mprec = (prec,) * mk.shape[0] if mprec is None else mprec
         sprec = None if mip is None else (prec if sprec is None else sprec)
-        for key, val in (("A2", A2), ("A1", A1), ("A0", A0), ("markov", mk), ("minus_int_phi", mip)):
+        for key, val in (("A2", A2), ("A1", A1), ("A0", A0), ("markov", mk), ("minus_int_phi", mip),
+                         ("markov_error", merr), ("static_error", serr)):
             if val is not None:
                 val.setflags(write=False)
             object.__setattr__(self, key, val)
@@ -184,12 +204,15 @@ class AeroData:
     def replace(self, **changes) -> AeroData:
         """A copy with some fields changed.
 
-        A new `precision` alone applies to every number (the per-parameter figures are dropped);
-        fewer Markov parameters keep their own precisions, more need `markov_precision`."""
+        A new `precision` alone applies to every number (the per-parameter figures and the errors
+        are dropped), and so does a new `markov_precision` or `static_precision` to its own numbers;
+        fewer Markov parameters keep their own precisions and errors, more need `markov_precision`;
+        new numbers of the same shape keep them."""
         fields = dict(A2=self.A2, A1=self.A1, A0=self.A0, markov=self.markov,
                       minus_int_phi=self.minus_int_phi, mode_names=self.mode_names,
                       source=self.source, precision=self.precision, meta=dict(self.meta),
-                      markov_precision=self.markov_precision, static_precision=self.static_precision)
+                      markov_precision=self.markov_precision, static_precision=self.static_precision,
+                      markov_error=self.markov_error, static_error=self.static_error)
         unknown = set(changes) - set(fields)
         if unknown:
             raise ValueError(f"unknown AeroData fields {sorted(unknown)}; known: {sorted(fields)}")
@@ -197,7 +220,14 @@ class AeroData:
             if changes["precision"] is None:
                 raise ValueError("precision must be a relative precision in (0, 1); got None (replace "
                                  "markov_precision and static_precision to change the per-parameter figures)")
-            fields.update(markov_precision=None, static_precision=None)
+            fields.update(markov_precision=None, static_precision=None, markov_error=None, static_error=None)
+        if "markov_precision" in changes and "markov_error" not in changes:
+            fields["markov_error"] = None
+        if "static_precision" in changes and "static_error" not in changes:
+            fields["static_error"] = None
+        if "markov" in changes and "markov_error" not in changes and fields["markov_error"] is not None:
+            n = np.shape(changes["markov"])[0] if np.ndim(changes["markov"]) == 3 else 1
+            fields["markov_error"] = fields["markov_error"][:n] if n <= len(self.markov_error) else None
         if "markov" in changes and "markov_precision" not in changes and fields["markov_precision"] is not None:
             mk = np.asarray(changes["markov"])
             n = mk.shape[0] if mk.ndim == 3 else 1
@@ -210,6 +240,8 @@ class AeroData:
                 fields["markov_precision"] = self.markov_precision[:n]
         if changes.get("minus_int_phi", 0) is None and "static_precision" not in changes:
             fields["static_precision"] = None
+        if changes.get("minus_int_phi", 0) is None and "static_error" not in changes:
+            fields["static_error"] = None
         fields.update(changes)
         return AeroData(**fields)
 
@@ -232,6 +264,22 @@ def _precisions(value, n: int) -> tuple:
         raise ValueError(f"markov_precision needs one relative precision per Markov parameter ({n}); "
                          f"got shape {arr.shape}")
     return tuple(_relative_precision(f"markov_precision[{i}]", x) for i, x in enumerate(arr.tolist()))
+
+
+def _errors(name: str, value, shape: tuple) -> np.ndarray:
+    """Absolute error estimates of the given shape: finite, non-negative."""
+    err = _v.real_array(name, value)
+    if err.shape != tuple(shape):
+        raise ValueError(f"{name} must have shape {tuple(shape)} (one error per entry); got shape {err.shape}")
+    if np.any(err < 0):
+        raise ValueError(f"{name} must be non-negative (an error estimate); got {err.min():.3g}")
+    return err
+
+
+def _summary(error, value) -> float:
+    """One relative precision from errors per entry: the largest error over the largest entry."""
+    scale = float(np.abs(value).max())
+    return clipped_precisions([float(np.max(error)) / scale if scale > 0 else EXACT])[0]
 
 
 def reduced_frequencies(k) -> np.ndarray:

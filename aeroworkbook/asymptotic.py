@@ -236,6 +236,7 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
         markov_precision=clipped_precisions(rel[3:]),
         # -int Phi = A0 - A(0): the fit knows the error of A0, not the table's own error at k = 0
         static_precision=None if steady is None else static_precision(err[2], A0 - steady),
+        markov_error=err[3:], static_error=None if steady is None else err[2],
         meta={"producer": "aeroworkbook.asymptotic.fit", "k_max": float(table.k[-1]), "windows": tuple(windows),
               "degree_offsets": tuple(offsets)},
     )

@@ -27,6 +27,7 @@ __all__ = [
     "required_markov",
     "markov_sequence",
     "sequence_precision",
+    "sequence_error",
     "hankel",
     "transition_matrix",
     "hankel_singular_values",
@@ -108,6 +109,30 @@ def sequence_precision(data, p: int, static: bool = False) -> np.ndarray:
     return np.array([data.static_precision, *mp] if static and p else mp, dtype=float)
 
 
+def sequence_error(data, p: int, static: bool = False) -> np.ndarray:
+    """How far each entry of `markov_sequence(data, p, static)` may be off, shape (2p, m, m).
+
+    An entry's own error estimate where the data carry one (`data.markov_error`, `data.static_error`:
+    the lattice's and `asymptotic.fit`'s), else its block's relative precision (`sequence_precision`)
+    times the entry, the bound that rounding to printed digits gives."""
+    seq = markov_sequence(data, p, static)
+    need = required_markov(p, static)
+    if not need:
+        return np.zeros_like(seq)
+    rel = sequence_precision(data, p, static)[:, None, None] * seq
+    mk = None if data.markov_error is None else data.markov_error[:need]
+    st = data.static_error if static else None
+    blocks = ([st] if static else []) + ([None] * (seq.shape[0] - (1 if static else 0)) if mk is None else list(mk))
+    return np.array([rel[n] if blk is None else blk for n, blk in enumerate(blocks)])
+
+
+def _has_entry_errors(data, p: int, static: bool) -> bool:
+    """True if some block of the model's sequence is judged by its entries' own error estimates."""
+    if not required_markov(p, static):
+        return False
+    return data.markov_error is not None or (static and data.static_error is not None)
+
+
 def max_order(n_markov: int, static: bool) -> int:
     """The largest p that n_markov Markov parameters support."""
     return (n_markov + 1) // 2 if static else n_markov // 2
@@ -183,8 +208,10 @@ class Conditioning:
     sequence_precision (2p,): the relative precision of each block the model is built from, in the
     order of `markov_sequence` (see `sequence_precision`), and precision the largest of them;
     pole_error (N,): estimated relative error of each pole, the largest |change| / |pole| over
-    `SAMPLES` copies of the data with every entry of each block moved by + or - that block's
-    precision (the corners of the box of possible data, as in `rounding.pole_spread`).
+    `SAMPLES` copies of the data with every entry moved by + or - how far it may be off (the
+    corners of the box of possible data, as in `rounding.pole_spread`): its own error estimate
+    where the data carry one (entry_errors True), else its block's precision times itself
+    (`sequence_error`).
     """
 
     source: str
@@ -196,6 +223,7 @@ class Conditioning:
     precision: float
     pole_error: np.ndarray
     sequence_precision: tuple = ()
+    entry_errors: bool = False
 
     @property
     def error(self) -> float:
@@ -223,8 +251,9 @@ class Conditioning:
         if self.static:
             names = ["-int Phi"] + names[:-1]
         lo, hi = int(np.argmin(prec)), int(np.argmax(prec))
+        each = ", each entry moved by its own error estimate," if self.entry_errors else ""
         return (f"{names[0]} .. {names[-1]} of relative precision {prec[lo]:.1g} ({names[lo]}) "
-                f"to {prec[hi]:.1g} ({names[hi]})")
+                f"to {prec[hi]:.1g} ({names[hi]}){each}")
 
     _repr_pretty_ = lambda self, printer, cycle: printer.text(str(self))  # noqa: E731
 
@@ -247,7 +276,8 @@ def data_fingerprint(data) -> str:
     """A digest of the numbers of an AeroData (the same numbers are the same data set)."""
     h = hashlib.sha256()
     for a in (data.A2, data.A1, data.A0, data.markov, data.minus_int_phi, np.array(data.precision),
-              np.array(data.markov_precision), np.array(data.static_precision or 0.0)):
+              np.array(data.markov_precision), np.array(data.static_precision or 0.0), data.markov_error,
+              data.static_error):
         if a is not None:
             h.update(np.ascontiguousarray(a, dtype=float).tobytes())
         h.update(b"|")
@@ -278,19 +308,18 @@ def report(data, cond: Conditioning) -> None:
                            filename="aeroworkbook", lineno=0, module="aeroworkbook.realization")
 
 
-def _pole_error(seq, p: int, precision, realize, poles) -> np.ndarray:
-    """Relative pole changes of realize(seq') over SAMPLES corner perturbations seq' = seq (1 +- precision),
-    precision a scalar or one figure per block of seq."""
+def _pole_error(seq, p: int, error, realize, poles) -> np.ndarray:
+    """Relative pole changes of realize(seq') over SAMPLES corner perturbations seq' = seq +- error,
+    error (2p, m, m) the half-width of each entry (`sequence_error`)."""
     if poles.size == 0:
         return np.zeros(0)
     rng = np.random.default_rng(0)
     signs = rng.choice([-1.0, 1.0], (SAMPLES, *np.shape(seq)))
-    precision = np.broadcast_to(np.asarray(precision, dtype=float), (np.shape(seq)[0],))[:, None, None]
     worst = np.zeros(poles.size)
     scale = np.maximum(np.abs(poles), np.finfo(float).tiny)
     for sign in signs:
         try:
-            moved = np.linalg.eigvals(realize(seq * (1 + precision * sign)))
+            moved = np.linalg.eigvals(realize(seq + error * sign))
         except (np.linalg.LinAlgError, ValueError):
             return np.full(poles.size, np.inf)
         if moved.size != poles.size or not np.all(np.isfinite(moved)):
@@ -414,7 +443,8 @@ def conditioning(data, p: int, static: bool = False, method: str = "hankel", ran
 
     The precision is that of exactly the blocks the model is built from (`sequence_precision`):
     Phi(0) .. Phi^(2p-1)(0+) without the static condition, -int Phi dt and Phi(0) .. Phi^(2p-2)(0+)
-    with it, each block's own figure from `data.markov_precision` and `data.static_precision`.
+    with it, each block's own figure from `data.markov_precision` and `data.static_precision`,
+    or, where the data carry them, each entry's own error estimate (`sequence_error`).
 
     Displaying it (a notebook does) reports the data set: later builds from the same numbers do not
     warn again (report_it=False leaves that alone).  `build_model` stores the same in
@@ -423,20 +453,21 @@ def conditioning(data, p: int, static: bool = False, method: str = "hankel", ran
     p = check_order(p)
     seq = markov_sequence(data, p, static)
     prec = sequence_precision(data, p, static)
+    err = sequence_error(data, p, static)
     used = dict(precision=float(prec.max()) if prec.size else data.precision,
-                sequence_precision=tuple(prec.tolist()))
+                sequence_precision=tuple(prec.tolist()), entry_errors=_has_entry_errors(data, p, static))
     if p == 0:
         cond = Conditioning(data.source, 0, static, method, 0, 1.0, pole_error=np.zeros(0), **used)
     elif method == "svd":
         F, _, _, s = svd_realization(seq, p, rank, rtol)
         r = F.shape[0]
         cond = Conditioning(data.source, p, static, method, r, float(s[0] / s[r - 1]),
-                            pole_error=_pole_error(seq, p, prec, lambda x: svd_realization(x, p, rank=r)[0],
+                            pole_error=_pole_error(seq, p, err, lambda x: svd_realization(x, p, rank=r)[0],
                                                    np.linalg.eigvals(F)), **used)
     else:
         F, _, _, c = partial_realization(seq, p)
         cond = Conditioning(data.source, p, static, method, F.shape[0], float(c),
-                            pole_error=_pole_error(seq, p, prec, lambda x: _balanced_transition(x, p),
+                            pole_error=_pole_error(seq, p, err, lambda x: _balanced_transition(x, p),
                                                    np.linalg.eigvals(F)), **used)
     if report_it and cond.ill_conditioned:
         _REPORTED.add(data_fingerprint(data))

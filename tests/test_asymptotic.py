@@ -263,3 +263,13 @@ def test_fit_passes_the_precision_of_each_markov_parameter(slow_model):
     scale = np.abs(r.data.minus_int_phi).max()
     assert r.data.static_precision == pytest.approx(max(r.error["A0"].max() / scale, np.finfo(float).eps))
     assert r.data.precision == max(*r.data.markov_precision, r.data.static_precision)
+
+
+def test_fit_passes_the_error_of_each_entry(slow_model):
+    """The frequency route hands over every entry's error estimate as well (the pole-error estimate
+    moves each entry by its own); -int Phi = A0 - A(0) carries that of A0."""
+    k = np.linspace(0.0, 50.0, 401)
+    r = asymptotic.fit(k, slow_model.frequency_response(k), n_markov=4)
+    np.testing.assert_array_equal(r.data.markov_error, [r.error[f"Phi^({n})(0+)"] for n in range(4)])
+    np.testing.assert_array_equal(r.data.static_error, r.error["A0"])
+    assert r.data.markov_error.shape == (4, r.data.m, r.data.m)

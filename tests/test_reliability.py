@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from conftest import quiet_build
 from scipy.linalg import expm
 
 import aeroworkbook as aw
@@ -453,6 +454,106 @@ def test_lattice_data_carry_the_error_of_each_markov_parameter():
     assert two.markov_precision == data.markov_precision[:2] and two.static_precision == data.static_precision
     assert two.precision == max(*data.markov_precision[:2], data.static_precision)
 
+
+
+def small_mode_data():
+    """Exact data of a known stable 4-state system (m = 2) whose second mode is small (0.03, like the
+    flap), with an estimated absolute error per entry that is the same across each block (like the
+    lattice's fits): the small entries are known to a far larger fraction of themselves."""
+    rng = np.random.default_rng(1)
+    F = np.zeros((4, 4))
+    F[:2, :2] = np.diag([-0.3, -0.8])
+    F[2:, 2:] = [[-1.5, -0.7], [0.7, -1.5]]
+    G, H = rng.normal(size=(4, 2)), rng.normal(size=(2, 4))
+    G[:, 1] *= 0.03
+    H[1, :] *= 0.03
+    markov = np.array([H @ np.linalg.matrix_power(F, n) @ G for n in range(4)])
+    mip = H @ np.linalg.solve(F, G)                                   # Eq. (28): H F^-1 G
+    rel = np.array([1e-10, 1e-9, 1e-8, 1e-7])
+    err = rel[:, None, None] * np.abs(markov).max(axis=(1, 2))[:, None, None] * np.ones((4, 2, 2))
+    z = np.zeros((2, 2))
+    return aw.AeroData(z, z, z, markov, minus_int_phi=mip, markov_error=err,
+                       static_error=np.full((2, 2), 1e-11 * np.abs(mip).max()))
+
+
+@pytest.mark.parametrize("static", [False, True])
+def test_pole_error_estimate_from_the_error_of_each_entry_covers_an_error_in_a_small_entry(static):
+    """Each entry moved within its own error (200 random draws inside the box): the estimate from the
+    entries' errors covers the worst pole error seen; one figure per parameter, applied to every entry
+    relative to itself, misses it by orders of magnitude (the small entries' errors are what count)."""
+    data = small_mode_data()
+    assert data.markov_precision == pytest.approx((1e-10, 1e-9, 1e-8, 1e-7))        # the summaries
+    seq = aw.realization.markov_sequence(data, 2, static)
+    err = aw.realization.sequence_error(data, 2, static)
+    ref = aw.build_model(data, 2, static).poles()
+    rng = np.random.default_rng(2)
+    worst = 0.0
+    for _ in range(200):
+        F = aw.realization.partial_realization(seq + err * rng.uniform(-1, 1, seq.shape), 2)[0]
+        worst = max(worst, np.max(np.abs(aw.realization.match_poles(ref, np.linalg.eigvals(F)) - ref) / np.abs(ref)))
+    est = aw.realization.conditioning(data, 2, static, report_it=False).error
+    assert worst <= est <= 3 * worst, (worst, est)
+    figures_only = data.replace(markov_precision=data.markov_precision, static_precision=data.static_precision)
+    assert figures_only.markov_error is None and figures_only.static_error is None
+    assert aw.realization.conditioning(figures_only, 2, static, report_it=False).error < worst / 10
+
+
+def test_pole_error_estimate_covers_the_spread_between_the_lattice_fits():
+    """The example's lattice (20 x 30): realize p = 1 from each fit window's own derivatives at 0+; the
+    poles move from those of the median fit (the data) by up to about 1 %, and the estimate from the
+    entries' errors covers that, within a factor of 10.  (One figure per parameter said 0.9 % here.)"""
+    from aeroworkbook import example
+    from aeroworkbook.vlm.fits import derivatives_at_zero
+
+    res = example.lattice()
+    data = res.data
+    for static in (False, True):
+        ref = quiet_build(data, 1, static).poles()
+        spread = 0.0
+        for T in res.windows:
+            est, _ = derivatives_at_zero(res.t, res.phi, 3 + data.n_markov, (T,))
+            one = data.replace(A2=est[0], A1=est[1], A0=est[2], markov=est[3:], minus_int_phi=est[2] - res.steady)
+            poles = aw.realization.match_poles(ref, quiet_build(one, 1, static).poles())
+            spread = max(spread, np.max(np.abs(poles - ref) / np.abs(ref)))
+        estimate = aw.realization.conditioning(data, 1, static, report_it=False).error
+        assert spread > 1e-3 and spread <= estimate <= 10 * spread, (static, spread, estimate)
+
+
+def test_entry_errors_are_carried_by_the_producers_and_by_replace():
+    res = aw.vlm.lattice_result(aw.vlm.RectangularWing(chord=2.0, semispan=6.0, nc=10, ns=15),
+                                aw.modes.paper_modes(), n_markov=4, max_error=np.inf)
+    data = res.data
+    np.testing.assert_array_equal(data.markov_error, res.errors[3:])
+    np.testing.assert_array_equal(data.static_error, res.errors[2])      # -int Phi = A0 - Q_st: A0's error
+    assert not data.markov_error.flags.writeable
+    two = res.truncated(2)
+    np.testing.assert_array_equal(two.markov_error, res.errors[3:5])
+    np.testing.assert_array_equal(data.replace(markov=data.markov[:3]).markov_error, res.errors[3:6])
+    assert data.replace(precision=1e-3).markov_error is None                       # one figure for all
+    assert data.replace(markov_precision=(1e-3,) * 4).markov_error is None
+    assert data.replace(minus_int_phi=None).static_error is None
+    np.testing.assert_array_equal(aw.realization.sequence_error(data, 1, True)[0], res.errors[2])
+    # without errors, each entry's bound is its block's precision times the entry (printed rounding)
+    t1 = aw.paper.table1()
+    np.testing.assert_allclose(aw.realization.sequence_error(t1, 1), 5e-5 * t1.markov[:2])
+
+
+@pytest.mark.parametrize("field, bad, match", [
+    ("markov_error", np.zeros((3, 2, 2)), r"markov_error must have shape \(4, 2, 2\)"),
+    ("markov_error", -np.ones((4, 2, 2)), "markov_error must be non-negative"),
+    ("markov_error", np.full((4, 2, 2), np.nan), "markov_error has a non-finite entry"),
+    ("markov_error", "small", "markov_error"),
+    ("static_error", np.zeros((2,)), r"static_error must have shape \(2, 2\)"),
+    ("static_error", np.full((2, 2), 1j), "static_error must be real")])
+def test_bad_entry_errors_are_refused_naming_them(field, bad, match):
+    with pytest.raises(ValueError, match=match):
+        small_mode_data().replace(**{field: bad})
+
+
+def test_static_error_without_minus_int_phi_is_refused():
+    z = np.zeros((1, 1))
+    with pytest.raises(ValueError, match="static_error"):
+        aw.AeroData(z, z, z, [[[1.0]]], static_error=z)
 
 # Issue 14, left: the interface's last points.
 def test_poles_are_complex_and_in_one_order_for_every_model(table1):

@@ -122,7 +122,8 @@ class LatticeResult:
         mprec = self.data.markov_precision[:n_markov]
         sprec = self.data.static_precision
         return self.data.replace(markov=self.data.markov[:n_markov], markov_precision=mprec,
-                                 static_precision=sprec, precision=max(*mprec, sprec))
+                                 static_precision=sprec, precision=max(*mprec, sprec),
+                                 markov_error=self.data.markov_error[:n_markov], static_error=self.data.static_error)
 
     @cached_property
     def operators(self):
@@ -151,7 +152,10 @@ def lattice_result(lattice, modes, n_markov: int = 4, max_error: float = 0.1, wi
     `markov_precision` are the estimated relative errors of its Markov parameters (from eps to 0.5);
     its `static_precision`, that of -int Phi = A0 - Q_st, is the estimated error of A0 relative to
     the largest entry of -int Phi: the horseshoe solution Q_st is the march's own t -> inf limit,
-    solved directly, so its error is round-off.  `precision` is the largest of them.
+    solved directly, so its error is round-off.  `precision` is the largest of them.  The error
+    estimate of every entry goes along (`markov_error`, and that of A0 as `static_error`): the
+    pole-error estimate moves each entry by its own, since the small entries (the control mode's)
+    are known to a far larger fraction of themselves than the largest entry is.
     Cost: one factorisation, a march of about 4 / dx steps, 6 polynomial fits.
     """
     from .. import validation as _v
@@ -211,6 +215,7 @@ def lattice_result(lattice, modes, n_markov: int = 4, max_error: float = 0.1, wi
         source=f"vortex lattice {lattice!r}",
         markov_precision=clipped_precisions(rel[3:]),
         static_precision=static_precision(err[2], A0 - r["steady"]),
+        markov_error=err[3:], static_error=err[2],
         meta={"producer": "aeroworkbook.vlm.lattice_result", "lattice": repr(lattice),
               "n_markov": int(n_markov), "windows": tuple(float(T) for T in windows)},
     )
