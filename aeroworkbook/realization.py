@@ -223,8 +223,8 @@ class Conditioning:
         if self.static:
             names = ["-int Phi"] + names[:-1]
         lo, hi = int(np.argmin(prec)), int(np.argmax(prec))
-        return (f"{names[0]} .. {names[-1]} of relative precision {prec[lo]:.1g} ({names[lo]}) "
-                f"to {prec[hi]:.1g} ({names[hi]})")
+        which = f"{names[0]} {'and' if prec.size == 2 else '..'} {names[-1]}"
+        return f"{which} of relative precision {prec[lo]:.1g} ({names[lo]}) to {prec[hi]:.1g} ({names[hi]})"
 
     _repr_pretty_ = lambda self, printer, cycle: printer.text(str(self))  # noqa: E731
 

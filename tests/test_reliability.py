@@ -401,6 +401,8 @@ def test_conditioning_uses_the_precision_of_exactly_the_parameters_the_model_use
         aw.realization.conditioning(data, 2, report_it=False))
     assert "-int Phi .. Phi^(2) of relative precision 1e-09 (-int Phi) to 1e-06 (Phi^(2))" in str(
         aw.realization.conditioning(data, 2, True, report_it=False))
+    assert "-int Phi and Phi^(0) of relative precision 1e-09 (-int Phi) to 1e-08 (Phi^(0))" in str(
+        aw.realization.conditioning(data, 1, True, report_it=False))
 
 
 def test_a_scalar_precision_still_applies_to_every_number(table1):
