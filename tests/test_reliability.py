@@ -524,3 +524,32 @@ def test_era_above_the_numerical_rank_or_unstable_says_so():
     assert not growing.is_stable()
     with pytest.raises(ValueError, match="rtol must be"):
         aw.approximations.era(t, kernel.response_to_t2(t), 1, one, rtol=-1)
+
+
+def test_lattice_pole_error_estimate_matches_the_spread_over_other_fit_windows():
+    """On the 20 x 30 lattice, the third-order models' poles move by 0.8-1.9 % when the Markov parameters
+    are fitted on other windows (the fits' own choice, unknown to the estimate); the estimate from the
+    per-parameter precisions (0.5-0.9 %) is within a factor of 3 of that, where the old single precision
+    (that of Phi^(5)(0+), 5 %) said more than 100 %.  The sixth-order ones move by more than 100 % both ways."""
+    from aeroworkbook.vlm.fits import derivatives_at_zero
+
+    res = aw.vlm.lattice_result(aw.example.wing(), aw.example.modes(), n_markov=6)
+    fits = []
+    for windows in [(2.0, 3.0), (2.0, 4.0), (3.0, 4.0), (2.5, 3.5), (3.0, 5.0), (2.0, 3.0, 4.0, 5.0)]:
+        est, _ = derivatives_at_zero(res.t, res.phi, 3 + 6, windows)
+        fits.append(res.data.replace(A2=est[0], A1=est[1], A0=est[2], markov=est[3:],
+                                     minus_int_phi=est[2] - res.steady))
+    from conftest import quiet_build
+
+    for p, static in ((1, False), (1, True), (2, False)):
+        ref = quiet_build(res.data, p, static).poles()
+        spread = max(np.max(np.abs(aw.realization.match_poles(ref, quiet_build(d, p, static).poles()) - ref)
+                            / np.abs(ref)) for d in fits)
+        estimate = aw.realization.conditioning(res.data, p, static, report_it=False).error
+        if p == 1:
+            assert spread / 3 < estimate < 3 * spread and estimate < 0.01, (p, static, estimate, spread)
+            old = aw.realization.conditioning(res.data.replace(precision=res.data.precision), p, static,
+                                              report_it=False).error
+            assert old > 1, old
+        else:
+            assert spread > 1 and estimate > 1, (p, static, estimate, spread)
