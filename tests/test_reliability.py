@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-from conftest import quiet_build
 from scipy.linalg import expm
 
 import aeroworkbook as aw
@@ -500,27 +499,6 @@ def test_pole_error_estimate_from_the_error_of_each_entry_covers_an_error_in_a_s
     assert aw.realization.conditioning(figures_only, 2, static, report_it=False).error < worst / 10
 
 
-def test_pole_error_estimate_covers_the_spread_between_the_lattice_fits():
-    """The example's lattice (20 x 30): realize p = 1 from each fit window's own derivatives at 0+; the
-    poles move from those of the median fit (the data) by up to about 1 %, and the estimate from the
-    entries' errors covers that, within a factor of 10.  (One figure per parameter said 0.9 % here.)"""
-    from aeroworkbook import example
-    from aeroworkbook.vlm.fits import derivatives_at_zero
-
-    res = example.lattice()
-    data = res.data
-    for static in (False, True):
-        ref = quiet_build(data, 1, static).poles()
-        spread = 0.0
-        for T in res.windows:
-            est, _ = derivatives_at_zero(res.t, res.phi, 3 + data.n_markov, (T,))
-            one = data.replace(A2=est[0], A1=est[1], A0=est[2], markov=est[3:], minus_int_phi=est[2] - res.steady)
-            poles = aw.realization.match_poles(ref, quiet_build(one, 1, static).poles())
-            spread = max(spread, np.max(np.abs(poles - ref) / np.abs(ref)))
-        estimate = aw.realization.conditioning(data, 1, static, report_it=False).error
-        assert spread > 1e-3 and spread <= estimate <= 10 * spread, (static, spread, estimate)
-
-
 def test_entry_errors_are_carried_by_the_producers_and_by_replace():
     res = aw.vlm.lattice_result(aw.vlm.RectangularWing(chord=2.0, semispan=6.0, nc=10, ns=15),
                                 aw.modes.paper_modes(), n_markov=4, max_error=np.inf)
@@ -627,11 +605,12 @@ def test_era_above_the_numerical_rank_or_unstable_says_so():
         aw.approximations.era(t, kernel.response_to_t2(t), 1, one, rtol=-1)
 
 
-def test_lattice_pole_error_estimate_matches_the_spread_over_other_fit_windows():
+def test_lattice_pole_error_estimate_covers_the_spread_over_other_fit_windows():
     """On the 20 x 30 lattice, the third-order models' poles move by 0.8-1.9 % when the Markov parameters
-    are fitted on other windows (the fits' own choice, unknown to the estimate); the estimate from the
-    per-parameter precisions (0.5-0.9 %) is within a factor of 3 of that, where the old single precision
-    (that of Phi^(5)(0+), 5 %) said more than 100 %.  The sixth-order ones move by more than 100 % both ways."""
+    are fitted on other windows (the fits' own choice, unknown to the estimate).  The estimate that moves
+    each entry by its own error (4.8 %, 1.9 % static) covers that within a factor of 3; one figure per
+    parameter applied to every entry (0.9 %, 0.5 %) did not, and the old single precision (that of
+    Phi^(5)(0+), 5 %) said more than 100 %.  The sixth-order ones move by more than 100 % both ways."""
     from aeroworkbook.vlm.fits import derivatives_at_zero
 
     res = aw.vlm.lattice_result(aw.example.wing(), aw.example.modes(), n_markov=6)
@@ -648,7 +627,10 @@ def test_lattice_pole_error_estimate_matches_the_spread_over_other_fit_windows()
                             / np.abs(ref)) for d in fits)
         estimate = aw.realization.conditioning(res.data, p, static, report_it=False).error
         if p == 1:
-            assert spread / 3 < estimate < 3 * spread and estimate < 0.01, (p, static, estimate, spread)
+            assert spread <= estimate < 3 * spread, (p, static, estimate, spread)
+            figures = res.data.replace(markov_precision=res.data.markov_precision,
+                                       static_precision=res.data.static_precision)       # without the entry errors
+            assert aw.realization.conditioning(figures, p, static, report_it=False).error < spread
             old = aw.realization.conditioning(res.data.replace(precision=res.data.precision), p, static,
                                               report_it=False).error
             assert old > 1, old
