@@ -102,6 +102,10 @@ def main(verbose: bool = False) -> dict:
     add("AeroData", "markov_precision", [v for v in NUM if v is not None] + [[1e-3] * 3, [1e-3, 0.0, 1e-3, 1e-3], [[1e-3] * 4]],
         lambda v: table1.replace(markov_precision=v))
     add("AeroData", "static_precision", [v for v in NUM if v is not None] + [0.0, 2.0], lambda v: table1.replace(static_precision=v))
+    add("AeroData", "markov_error", ["abc", 1e-3, np.zeros((3, 3, 3)), -np.ones((4, 3, 3)), mk * math.nan, mk + 1j],
+        lambda v: table1.replace(markov_error=v))
+    add("AeroData", "static_error", ["abc", 1e-3, np.zeros((3,)), -np.ones((3, 3)), np.full((3, 3), math.inf)],
+        lambda v: table1.replace(static_error=v))
     add("AeroData", "A2", [np.zeros((0, 0))], lambda v: aw.AeroData(v, v, v, np.zeros((1, 0, 0))))
     add("AeroData.asymptotic_series", "n_terms", [v for v in COUNT0 if v is not None], lambda v: table1.asymptotic_series(k_ok, v))
     add("AeroData.nonmemory_response", "k", KARR, lambda v: table1.nonmemory_response(v))
