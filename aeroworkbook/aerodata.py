@@ -206,6 +206,7 @@ class AeroData:
 
         A new `precision` alone applies to every number (the per-parameter figures and the errors
         are dropped), and so does a new `markov_precision` or `static_precision` to its own numbers;
+        new errors without new figures give new figures (the largest error over the largest entry);
         fewer Markov parameters keep their own precisions and errors, more need `markov_precision`;
         new numbers of the same shape keep them."""
         fields = dict(A2=self.A2, A1=self.A1, A0=self.A0, markov=self.markov,
@@ -225,6 +226,10 @@ class AeroData:
             fields["markov_error"] = None
         if "static_precision" in changes and "static_error" not in changes:
             fields["static_error"] = None
+        if "markov_error" in changes and "markov_precision" not in changes:
+            fields["markov_precision"] = None           # the summary follows the new errors
+        if "static_error" in changes and "static_precision" not in changes:
+            fields["static_precision"] = None
         if "markov" in changes and "markov_error" not in changes and fields["markov_error"] is not None:
             n = np.shape(changes["markov"])[0] if np.ndim(changes["markov"]) == 3 else 1
             fields["markov_error"] = fields["markov_error"][:n] if n <= len(self.markov_error) else None

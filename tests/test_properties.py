@@ -141,6 +141,24 @@ def test_aerodata_bad_static_precision(value):
     named_error("static_precision", lambda: TABLE1.replace(static_precision=value))
 
 
+def bad_errors(shape=(4, 3, 3)):
+    """Error estimates of `shape` with one negative, non-finite or complex entry; or the wrong shape; or text."""
+    size = int(np.prod(shape))
+    negative = st.floats(max_value=-1e-300, allow_nan=False, allow_infinity=False)
+    bad_entry = st.one_of(not_finite, complex_number, negative)
+    return st.one_of(
+        st.tuples(st.integers(0, size - 1), bad_entry).map(lambda a: _put(np.full(shape, 1e-6), a[0], a[1])),
+        st.integers(1, 5).filter(lambda n: n != shape[0]).map(lambda n: np.zeros((n, *shape[1:]))),
+        st.just(np.zeros(shape[1:])), st.text(min_size=1, max_size=5),
+    )
+
+
+@given(st.sampled_from(["markov_error", "static_error"]), st.data())
+def test_aerodata_bad_entry_errors(field, draw):
+    value = draw.draw(bad_errors((4, 3, 3) if field == "markov_error" else (3, 3)))
+    named_error(field, lambda: TABLE1.replace(**{field: value}))
+
+
 @given(bad_positive, st.sampled_from(["chord", "semispan"]))
 def test_wing_bad_dimensions(value, field):
     named_error(field, lambda: aw.vlm.RectangularWing(**{field: value}))
@@ -307,4 +325,28 @@ def test_pole_error_estimate_uses_only_the_parameters_the_model_uses(case, log_m
         a = aw.realization.conditioning(data, p, static, report_it=False)
         b = aw.realization.conditioning(moved, p, static, report_it=False)
         assert a.sequence_precision == b.sequence_precision
+        np.testing.assert_array_equal(a.pole_error, b.pole_error)
+
+
+@given(systems, st.floats(-12, -4), st.floats(-12, -4))
+def test_pole_error_estimate_uses_only_the_entry_errors_the_model_uses(case, log_used, log_other):
+    """With an error estimate per entry, the estimate of p depends on those of exactly the blocks of its
+    sequence: changing the errors of the other blocks (and of -int Phi without the static condition)
+    leaves it alone."""
+    seed, m, p = case
+    assume(p <= 2)
+    rng = np.random.default_rng(seed)
+    F, G, H = random_stable_system(rng, m * p, m)
+    data = exact_data(F, G, H, 6)
+    scale = np.abs(data.markov).max(axis=(1, 2))[:, None, None]
+    err = 10.0 ** log_used * scale * rng.uniform(0.5, 1.0, data.markov.shape)
+    data = data.replace(markov_error=err, static_error=10.0 ** log_used * np.abs(data.minus_int_phi))
+    for static in (False, True):
+        used = aw.realization.required_markov(p, static)
+        other = err.copy()
+        other[used:] = 10.0 ** log_other * scale[used:]
+        moved = data.replace(markov_error=other,
+                             static_error=data.static_error if static else 10.0 ** log_other * np.ones((m, m)))
+        a = aw.realization.conditioning(data, p, static, report_it=False)
+        b = aw.realization.conditioning(moved, p, static, report_it=False)
         np.testing.assert_array_equal(a.pole_error, b.pole_error)

@@ -512,6 +512,8 @@ def test_entry_errors_are_carried_by_the_producers_and_by_replace():
     assert data.replace(precision=1e-3).markov_error is None                       # one figure for all
     assert data.replace(markov_precision=(1e-3,) * 4).markov_error is None
     assert data.replace(minus_int_phi=None).static_error is None
+    doubled = data.replace(markov_error=2 * data.markov_error)                     # the figures follow
+    np.testing.assert_allclose(doubled.markov_precision, 2 * np.array(data.markov_precision), rtol=1e-12)
     np.testing.assert_array_equal(aw.realization.sequence_error(data, 1, True)[0], res.errors[2])
     # without errors, each entry's bound is its block's precision times the entry (printed rounding)
     t1 = aw.paper.table1()
