@@ -30,19 +30,17 @@ from types import MappingProxyType
 
 import numpy as np
 
-from ..aerodata import AeroData, coefficient_names, markov_support, relative_errors
+from ..aerodata import (
+    AeroData,
+    clipped_precisions,
+    coefficient_names,
+    markov_support,
+    relative_errors,
+    static_precision,
+)
 from .fits import WINDOWS, derivatives_at_zero
 
 __all__ = ["derivatives_at_zero", "richardson", "aero_data", "lattice_result", "LatticeResult", "WINDOWS"]
-
-EXACT = float(np.finfo(float).eps)
-
-
-def _static_precision(error_A0, minus_int_phi) -> float:
-    """Relative precision of -int Phi = A0 - Q_st: the absolute error of A0 over max |-int Phi|."""
-    scale = np.abs(minus_int_phi).max()
-    return float(min(max(np.max(error_A0) / scale if scale > 0 else EXACT, EXACT), 0.5))
-
 
 def richardson(coarse, fine, ratio: float = 2.0, order: int = 1):
     """Extrapolate to dt -> 0 two estimates with an O(dt^order) error, dt_coarse = ratio dt_fine."""
@@ -124,7 +122,8 @@ class LatticeResult:
         mprec = self.data.markov_precision[:n_markov]
         sprec = self.data.static_precision
         return self.data.replace(markov=self.data.markov[:n_markov], markov_precision=mprec,
-                                 static_precision=sprec, precision=max(*mprec, sprec))
+                                 static_precision=sprec, precision=max(*mprec, sprec),
+                                 markov_error=self.data.markov_error[:n_markov], static_error=self.data.static_error)
 
     @cached_property
     def operators(self):
@@ -153,7 +152,10 @@ def lattice_result(lattice, modes, n_markov: int = 4, max_error: float = 0.1, wi
     `markov_precision` are the estimated relative errors of its Markov parameters (from eps to 0.5);
     its `static_precision`, that of -int Phi = A0 - Q_st, is the estimated error of A0 relative to
     the largest entry of -int Phi: the horseshoe solution Q_st is the march's own t -> inf limit,
-    solved directly, so its error is round-off.  `precision` is the largest of them.
+    solved directly, so its error is round-off.  `precision` is the largest of them.  The error
+    estimate of every entry goes along (`markov_error`, and that of A0 as `static_error`): the
+    pole-error estimate moves each entry by its own, since the small entries (the control mode's)
+    are known to a far larger fraction of themselves than the largest entry is.
     Cost: one factorisation, a march of about 4 / dx steps, 6 polynomial fits.
     """
     from .. import validation as _v
@@ -211,8 +213,9 @@ def lattice_result(lattice, modes, n_markov: int = 4, max_error: float = 0.1, wi
         A2=A2, A1=A1, A0=A0, markov=est[3:], minus_int_phi=A0 - r["steady"],
         mode_names=tuple(mo.name for mo in modes),
         source=f"vortex lattice {lattice!r}",
-        markov_precision=tuple(np.clip(rel[3:], EXACT, 0.5).tolist()),
-        static_precision=_static_precision(err[2], A0 - r["steady"]),
+        markov_precision=clipped_precisions(rel[3:]),
+        static_precision=static_precision(err[2], A0 - r["steady"]),
+        markov_error=err[3:], static_error=err[2],
         meta={"producer": "aeroworkbook.vlm.lattice_result", "lattice": repr(lattice),
               "n_markov": int(n_markov), "windows": tuple(float(T) for T in windows)},
     )
