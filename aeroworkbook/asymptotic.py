@@ -32,9 +32,11 @@ wanted coefficients at its end u = 0 (k = infinity).  The estimate mirrors the t
   short window, or in one window alone, agree with each other better than with the truth (strip
   theory tabulated to k = 8: the spread of the two fits on k >= 3 said 5 % for Phi'''(0+), the
   error was 18 %).
-  The estimate is the median of the fits, half their range the error estimate.  Why these: the
-  series in u converges only for k above the magnitude of the aerodynamic poles (up to 4.9 for
-  the p = 2 model of Table 1), so k_lo cannot be small; and the higher k_lo, the smaller the
+  The estimate is the median of the fits, half their range the error estimate.  Why these: for a
+  finite-state model the series in u converges only for k above the magnitude of its poles (up
+  to 4.9 for the p = 2 model of Table 1), and for the flow itself it is only asymptotic
+  (Theodorsen's C(k) has a branch cut and factorially growing coefficients), good while its terms
+  still fall fast; so k_lo cannot be small; and the higher k_lo, the smaller the
   memory terms against k^2 A2, which the fit must resolve (Phi'''(0+) / k^4 is 1e-5 of k^2 A2 at
   k = 5), so k_lo cannot be large either.  Other choices: `windows`, `degree_offsets`.
 * What it achieves on exact data is measured in tests/test_asymptotic.py and stated there.
@@ -258,7 +260,7 @@ def _check_asymptotic(est, names, k_check: float, k_max: float) -> None:
     window's lower end) each term max |c_n| / k^n, from the first that is not negligible on, must be
     smaller than the largest before it.  Exact data pass with terms falling by factors of 3-100
     (strip theory, Theodorsen, Table 1's models); a code whose A(k) is not accurate at these k does
-    not (the DLM of notebook 12: the A0 term 30 times the A2 term, the Markov terms larger still),
+    not (the DLM of notebook 12: at k = 5 the A0 term eleven times the A2 term),
     and its fits can agree with one another all the same."""
     t = np.abs(est).reshape(est.shape[0], -1).max(axis=1) / k_check ** np.arange(est.shape[0])
     first = int(np.argmax(t > 1e-12 * t.max()))

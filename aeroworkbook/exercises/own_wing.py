@@ -10,6 +10,9 @@ from .realization import build_quietly
 
 NOTEBOOK = "12-your-own-wing"
 
+#: The node of the beam at mid-span (y = 3 b) whose wash-out exercise 1 asks for.
+NODE = 4
+
 
 @lru_cache(maxsize=1)
 def _washout():
@@ -17,28 +20,34 @@ def _washout():
 
     b = swept.beam()
     a = math.radians(b.sweep)
-    w_tip = b.w[0, -1] / swept.SEMICHORD
-    theta, slope = b.theta[0, -1], b.slope[0, -1]
-    right = (theta * math.cos(a) - slope * math.sin(a)) / w_tip
-    swapped = (theta * math.sin(a) - slope * math.cos(a)) / w_tip
-    sign = (theta * math.cos(a) + slope * math.sin(a)) / w_tip
-    return right, swapped, sign
+    w = b.w[0, NODE] / swept.SEMICHORD
+    theta, slope = b.theta[0, NODE], b.slope[0, NODE]
+    right = (theta * math.cos(a) - slope * math.sin(a)) / w
+    swapped = (theta * math.sin(a) - slope * math.cos(a)) / w
+    sign = (theta * math.cos(a) + slope * math.sin(a)) / w
+    degrees = (theta * math.cos(b.sweep) - slope * math.sin(b.sweep)) / w
+    leading_edge = (theta * math.cos(math.radians(30.0)) - slope * math.sin(math.radians(30.0))) / w
+    return right, swapped, sign, degrees, leading_edge
 
 
 tip_washout = Exercise(
     NOTEBOOK, "tip_washout",
-    "The streamwise twist theta_s = theta cos(sweep) - w' sin(sweep) at the tip node of the beam's bending mode "
-    "(swept.beam(), mode 0, its elastic axis swept by beam.sweep degrees), divided by the tip deflection in "
-    "semichords w_tip / b, to 2 significant figures (radians per semichord of deflection).",
-    Number(2), lambda: _washout()[0],
-    lambda ref: (f"theta_s / (w_tip / b) = {ref:.3f}: the tip bends up and its streamwise section pitches nose down, "
-                 "the wash-out of a swept-back wing, which the DLM sees through dZ/dx = -theta_s"),
-    "take b.theta[0, -1], b.slope[0, -1] (w' = dw/ds per metre) and b.w[0, -1] / swept.SEMICHORD, with "
+    f"The streamwise twist theta_s = theta cos(sweep) - w' sin(sweep) of the beam's bending mode (swept.beam(), "
+    f"mode 0) at node {NODE} (mid-span, y = 3 b), with the elastic axis's sweep beam.sweep, divided by the "
+    "deflection there in semichords w / b, to 3 significant figures (radians per semichord of deflection).",
+    Number(3), lambda: _washout()[0],
+    lambda ref: (f"theta_s / (w / b) = {ref:.4f}: where the wing bends up its streamwise sections pitch nose down, "
+                 "the wash-out of a swept-back wing; with no static unbalance theta is zero in this mode, so all of "
+                 "it is -w' sin(sweep)"),
+    f"take b.theta[0, {NODE}], b.slope[0, {NODE}] (w' = dw/ds, per metre) and b.w[0, {NODE}] / swept.SEMICHORD, with "
     "math.radians(b.sweep)",
     lambda: [(_washout()[1], "sin and cos are swapped: the twist about the axis counts with cos(sweep), the slope "
                              "with sin(sweep)"),
              (_washout()[2], "the sign of the slope term: bending up of a swept-back wing lowers the streamwise "
-                             "angle, theta_s = theta cos - w' sin")],
+                             "angle, theta_s = theta cos - w' sin"),
+             (_washout()[3], "math.sin and math.cos take radians: convert beam.sweep with math.radians"),
+             (_washout()[4], "that is the leading edge's sweep, 30 degrees; the beam runs along the elastic axis, "
+                             "swept beam.sweep")],
 )
 
 
@@ -55,51 +64,59 @@ route_with_noise = Exercise(
     NOTEBOOK, "route_with_noise",
     "Strip theory's table only to k = 20, with random relative errors of 1e-10 "
     "(swept.strip_table(k_max=20, noise=1e-10)): how many Markov parameters, from Phi(0) on, does the frequency route "
-    "support to 10 % (aw.asymptotic.fit(table, n_markov=4, max_error=1e6).supported())? A whole number.",
+    "support to 10 % by its own error estimates (aw.asymptotic.fit(table, n_markov=4, max_error=1e6).supported())? "
+    "A whole number.",
     WholeNumber(), lambda: _supported()[0],
     lambda ref: (f"{ref}: to k = 100 the same errors leave {_supported()[1]}, and the exact table to k = 20 supports "
-                 f"{_supported()[2]}: a shorter table gives the fits fewer points and none near k = infinity, "
-                 "where the coefficients are read off, so the same errors cost more"),
+                 f"{_supported()[2]}. With fewer points and none near k = infinity, the fits in different windows "
+                 "disagree more, and the route keeps only what they agree on. The true errors, known here from the "
+                 "exact series, are smaller: with a table of your own you have only the estimates"),
     "build the table with swept.strip_table(k_max=20, noise=1e-10), fit it with max_error=1e6 (so that the fit "
     "reports instead of refusing) and call .supported() on the result",
-    lambda: [(_supported()[1], "that is the count for the table to k = 100: stop it at k_max=20"),
-             (4, "n_markov = 4 is what was asked for, not what the table supports: call .supported()")],
+    lambda: [(_supported()[1], "that is the count for the table to k = 100 (and n_markov): stop the table at "
+                               "k_max=20 and call .supported()")],
 )
+
+#: Exercise 3 flies the wing higher: the air density over that at sea level.
+DENSITY_RATIO = 0.5
 
 
 @lru_cache(maxsize=1)
 def _flutter():
     from .. import swept
+    from ..flutter import ModalSystem
 
     system = swept.structure()
-    data = swept.frequency_route().data
-    p1 = system.flutter_state_space(build_quietly(data, 1, True), U_max=4.0, n_scan=41)
-    p2 = system.flutter_state_space(build_quietly(data, 2, True), U_max=4.0, n_scan=41)
-    return p1, p2
+    model = build_quietly(swept.frequency_route().data, 1, True)
+    high = ModalSystem(system.M, system.K, system.nu * DENSITY_RATIO)
+    return (high.flutter_state_space(model, U_max=8.0, n_scan=81),
+            system.flutter_state_space(model, U_max=4.0, n_scan=41),
+            ModalSystem(system.M, system.K, system.nu / DENSITY_RATIO).flutter_state_space(model, U_max=4.0, n_scan=41))
 
 
-own_wing_flutter_frequency = Exercise(
-    NOTEBOOK, "own_wing_flutter_frequency",
-    "The flutter frequency of the wing in Hz from the state equation with the paper's third-order model with the "
-    "static condition (p = 1), built from the frequency route's data (swept.frequency_route().data), to 4 "
-    "significant figures.",
-    Number(4), lambda: _flutter()[0].frequency * _reference_hz(),
-    lambda ref: (f"f_F = {ref:.2f} Hz (omega / omega_ref = {_flutter()[0].frequency:.4f}); the sixth-order model with "
-                 f"the static condition flutters at {_flutter()[1].frequency * _reference_hz():.2f} Hz"),
-    "system.flutter_state_space(model, U_max=4.0).frequency is omega / omega_ref; omega_ref is the torsion mode's, "
-    "swept.beam().frequencies[1] in rad/s",
-    lambda: [(_flutter()[0].frequency, "that is omega / omega_ref, dimensionless: multiply by the torsion frequency "
-                                       "in Hz"),
-             (_flutter()[0].frequency * _reference_hz() * 2 * math.pi, "that is rad/s: the question asks for Hz"),
-             (_flutter()[1].frequency * _reference_hz(), "that is the sixth-order model (p = 2); the question asks for "
-                                                         "p = 1")],
+own_wing_flutter_high = Exercise(
+    NOTEBOOK, "own_wing_flutter_high",
+    f"The flutter speed in m/s of the wing in air of {DENSITY_RATIO:g} times the sea-level density (about 6.7 km up), "
+    "from the state equation with the third-order model with the static condition (p = 1) of section 6, to 3 "
+    "significant figures. Only nu of Eq. (2) changes.",
+    Number(3), lambda: _flutter()[0].speed * _speed_unit(),
+    lambda ref: (f"V_F = {ref:.2f} m/s (U_F = {_flutter()[0].speed:.4f}), against "
+                 f"{_flutter()[1].speed * _speed_unit():.1f} m/s at sea level: a lighter air ratio nu lets the wing "
+                 "fly faster before it flutters"),
+    "make aw.flutter.ModalSystem(system.M, system.K, system.nu * 0.5), call its flutter_state_space(model, U_max=8.0) "
+    "and convert U = V / (b omega_ref) with swept.airspeed",
+    lambda: [(_flutter()[1].speed * _speed_unit(), "that is the sea-level flutter speed: scale nu by the density "
+                                                   "ratio"),
+             (_flutter()[2].speed * _speed_unit(), "that is nu doubled: nu = rho b / (2 m_ref) falls with the "
+                                                   "density"),
+             (_flutter()[0].speed, "that is U_F = V / (b omega_ref), dimensionless: convert with swept.airspeed")],
 )
 
 
-def _reference_hz() -> float:
+def _speed_unit() -> float:
     from .. import swept
 
-    return swept.beam().frequencies[1] / (2 * math.pi)
+    return swept.airspeed(1.0)
 
 
-EXERCISES = (tip_washout, route_with_noise, own_wing_flutter_frequency)
+EXERCISES = (tip_washout, route_with_noise, own_wing_flutter_high)
