@@ -115,8 +115,9 @@ class Kind:
         return reference
 
 
-def _one_value(answer, what: str):
-    """The answer as a 0-d array, or a Feedback when it is a bool, text or an array (`what`: "number")."""
+def _one_value(answer, what: str, convert):
+    """The answer as one Python scalar, `convert(answer)`, or a Feedback when it is a bool, text, an
+    array or anything `convert` (complex, float) refuses (`what`: "number")."""
     if isinstance(answer, (bool, np.bool_)):
         return not_yet(f"give a {what}, not {answer}")
     if isinstance(answer, str):
@@ -127,7 +128,10 @@ def _one_value(answer, what: str):
         return not_yet(f"give a {what}; got {type(answer).__name__}")
     if arr.ndim != 0:
         return not_yet(f"give one {what}, not an array of shape {arr.shape}")
-    return arr
+    try:
+        return convert(arr.item())
+    except (TypeError, ValueError):
+        return not_yet(f"give a {what}; got {answer!r}")
 
 
 @dataclass
@@ -140,13 +144,9 @@ class Number(Kind):
         return f"a number to {_figures(self.digits)}"
 
     def parse(self, answer):
-        arr = _one_value(answer, "number")
-        if isinstance(arr, Feedback):
-            return arr
-        try:
-            value = complex(arr.item())
-        except (TypeError, ValueError):
-            return not_yet(f"give a number; got {answer!r}")
+        value = _one_value(answer, "number", complex)
+        if isinstance(value, Feedback):
+            return value
         if not (math.isfinite(value.real) and math.isfinite(value.imag)):
             return not_yet(f"give a finite number; got {answer!r}")
         if abs(value.imag) > 1e-12 * max(1.0, abs(value.real)):
@@ -277,13 +277,9 @@ class WholeNumber(Kind):
         return "a whole number"
 
     def parse(self, answer):
-        arr = _one_value(answer, "whole number")
-        if isinstance(arr, Feedback):
-            return arr
-        try:
-            value = float(arr.item())
-        except (TypeError, ValueError):
-            return not_yet(f"give a whole number; got {answer!r}")
+        value = _one_value(answer, "whole number", float)
+        if isinstance(value, Feedback):
+            return value
         if not math.isfinite(value) or value != round(value):
             return not_yet(f"give a whole number; {answer!r} is not one")
         return int(round(value))
