@@ -97,9 +97,11 @@ case "$cmd" in
         [ $# -eq 1 ] || die "usage: bash workbook.sh student DIR (the folder for the student edition)"
         setup
         mkdir -p "$1"
-        # nbconvert's own tag-based removal: every cell tagged 'solution' goes; the rest, outputs included, stays.
+        # nbconvert's own tag-based removal: every cell tagged 'solution' goes, and the note that says where the
+        # solutions are ('solution-note'); the rest, outputs included, stays.
         "$VENV/bin/jupyter" nbconvert --to notebook --log-level=WARN \
             --TagRemovePreprocessor.enabled=True --TagRemovePreprocessor.remove_cell_tags=solution \
+            --TagRemovePreprocessor.remove_cell_tags=solution-note \
             --output-dir "$1" notebooks/[0-9][0-9]-*.ipynb
         cp -r notebooks/figures "$1"/   # the pictures the notebooks show
         echo "workbook.sh: the student edition is in $1 (run it with the package installed: pip install $(pwd))" >&2 ;;

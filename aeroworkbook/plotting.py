@@ -9,7 +9,7 @@ from importlib import resources
 
 import numpy as np
 
-__all__ = ["use_style", "pole_map", "bode", "paper_figure"]
+__all__ = ["use_style", "pole_map", "label_pole_axes", "bode", "paper_figure"]
 
 
 def use_style() -> None:
@@ -21,7 +21,7 @@ def use_style() -> None:
 
 
 def pole_map(models, labels=None, ax=None, spread=None):
-    """Poles of each model in the s plane, the right half plane shaded, unstable poles ringed.
+    """Poles of each model in the Laplace plane (units V/b), the right half plane shaded, unstable poles ringed.
 
     models: iterable of objects with poles() (FiniteStateModel or paper.PrintedTriplet);
     spread: optional rounding.PoleSpread drawn as a faint cloud behind them.
@@ -52,10 +52,16 @@ def pole_map(models, labels=None, ax=None, spread=None):
             ax.plot(bad.real, bad.imag, "o", mfc="none", mec="#c0392b", ms=16, mew=1.2, zorder=2)
     ax.set_xlim(re_min, re_max)
     ax.set_ylim(-im_max, im_max)
-    ax.set_xlabel("Re $\\lambda$")
-    ax.set_ylabel("Im $\\lambda$")
+    label_pole_axes(ax)
     ax.legend(loc="upper left", fontsize=8)
     return ax
+
+
+def label_pole_axes(ax) -> None:
+    """Re and Im of the poles lambda, in units of V/b: the paper's time t is dimensionless by b/V, so a
+    pole means e^(lambda t) in that time, and Im lambda is a reduced frequency, like k = omega b / V."""
+    ax.set_xlabel("Re $\\lambda$ [$V/b$]")
+    ax.set_ylabel("Im $\\lambda$ [$V/b$]")
 
 
 def bode(k, curves, axes=None, db: bool = False, reference=None, title: str | None = None,

@@ -13,13 +13,14 @@ built from it, so the gap between the two model curves reads as what it is: a di
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import lru_cache
 
 import numpy as np
 
-from . import example, paper, validation
+from . import example, paper, plotting, validation
 from .aerodata import AeroData
 from .model import FiniteStateModel, build_model
 from .realization import check_order, max_order, required_markov
@@ -27,7 +28,7 @@ from .realization import check_order, max_order, required_markov
 __all__ = ["DataSource", "Reference", "SOURCES", "register", "source_data", "source_reference", "DEFAULT_SOURCE",
            "ExplorerState", "explorer_state", "Frame", "explorer_frame", "ExplorerFigure", "draw_state", "explorer",
            "slider", "FLUTTER_SYSTEMS", "FlutterState", "flutter_state", "FlutterFigure", "draw_flutter_state",
-           "flutter_explorer"]
+           "flutter_structure", "flutter_explorer"]
 
 
 @dataclass(frozen=True)
@@ -366,9 +367,8 @@ class ExplorerFigure:
         (self.rings,) = ax.plot([], [], "o", mfc="none", mec="#c0392b", ms=16, mew=1.2, zorder=2,
                                 label="unstable pole", **dyn)
         self.empty = ax.text(0.5, 0.5, "", ha="center", va="center", transform=ax.transAxes, **dyn)
-        ax.set_xlabel("Re $\\lambda$")
-        ax.set_ylabel("Im $\\lambda$")
-        ax.set_title("poles in the s plane")
+        plotting.label_pole_axes(ax)
+        ax.set_title("poles $\\lambda$ of the model (eigenvalues of $F$)")
         ax.legend(loc="upper left", fontsize=8)
         styles = {"0th order": ("C5", ":", False), "model": ("C0", "-", animated), "mismatch": ("0.55", "--", animated)}
         self.lines = {}
@@ -475,6 +475,25 @@ class _Blitter:
             return
         self.draw_dynamic(self.fig)
         canvas.blit_whole(self.fig.bbox)
+
+
+class _Serial:
+    """One explorer update at a time, and none while `holding` (the controls being set together).
+
+    ipykernel 7 may handle widget messages on a second thread (a subshell) while the first is still
+    computing and drawing.  Two threads drawing one figure at once sent a half-drawn frame: the
+    flutter explorer's first switch to the wing showed empty axes.  `with serial:` waits its turn.
+    """
+
+    def __init__(self):
+        self._lock, self.holding = threading.RLock(), False
+
+    def __enter__(self):
+        self._lock.acquire()
+        return self
+
+    def __exit__(self, *_):
+        self._lock.release()
 
 
 def _three_panels(fig, right_width: float):
@@ -612,8 +631,6 @@ def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, ele
     """The explorer widget: controls on top, the live figures and the pole table below, updated in place."""
     import ipywidgets as w
 
-    from . import plotting
-
     data = source_data(source)
     c_p = slider("order p", 0, _p_max(data), p, continuous_update=True)
     c_static = w.Checkbox(value=static, description="static condition (Eq. 28)", indent=False,
@@ -636,30 +653,32 @@ def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, ele
     fig_poles.subplots_adjust(left=0.17, right=0.96, top=0.92, bottom=0.13)
     fig_bode.subplots_adjust(left=0.17, right=0.97, top=0.92, bottom=0.13, hspace=0.12)
 
-    busy = []
+    serial = _Serial()
 
     def update(*_):
-        if busy:
-            return
-        state = explorer_state(c_source.value, c_p.value, c_static.value, c_element.value)
-        summary.value = f"<p>{state.summary}</p>"
-        table.value = state.poles_html() if state.model is not None else ""
-        full = panels.update(state)
-        for blitter in blitters:
-            blitter.refresh(full)
+        with serial:
+            if serial.holding:
+                return
+            state = explorer_state(c_source.value, c_p.value, c_static.value, c_element.value)
+            summary.value = f"<p>{state.summary}</p>"
+            table.value = state.poles_html() if state.model is not None else ""
+            full = panels.update(state)
+            for blitter in blitters:
+                blitter.refresh(full)
 
     def new_source(change):
         # Any number of modes and Markov parameters: the element list and the slider follow the data.
         d = source_data(change["new"])
-        busy.append(True)
-        try:
-            c_p.max = _p_max(d)
-            options = _element_options(d)
-            keep = c_element.value if c_element.value in [v for _, v in options] else (0, 0)
-            c_element.options = options
-            c_element.value = keep
-        finally:
-            busy.clear()
+        with serial:
+            serial.holding = True
+            try:
+                c_p.max = _p_max(d)
+                options = _element_options(d)
+                keep = c_element.value if c_element.value in [v for _, v in options] else (0, 0)
+                c_element.options = options
+                c_element.value = keep
+            finally:
+                serial.holding = False
 
     c_source.observe(new_source, names="value")
     for control in (c_p, c_static, c_source, c_element):
@@ -883,7 +902,7 @@ class FlutterFigure:
         (self.locus,) = ax.plot([], [], ".", ms=2.5, color="C0", alpha=0.45, label="state equation, all speeds")
         (self.now,) = ax.plot([], [], "o", mfc="none", mec="C1", ms=9, mew=1.6, label="state equation at U", **dyn)
         (self.now_pk,) = ax.plot([], [], "x", color="k", ms=8, mew=1.4, label="p-k at U", **dyn)
-        ax.set_xlabel("Re $p$ (growth rate)")
+        ax.set_xlabel("Re $p$ (growth rate / $\\omega_{ref}$)")
         ax.set_ylabel("Im $p$ (frequency $\\omega / \\omega_{ref}$)")
         ax.set_title("root locus of the state equation (2) + (15)")
         self.pk_lines = [ax_g.plot([], [], "-", color="C2", lw=1.4)[0] for _ in range(4)] + \
@@ -899,6 +918,7 @@ class FlutterFigure:
         ax_w.set_xlabel("speed $U = V / (b\\,\\omega_{ref})$")
         ax_g.tick_params(labelbottom=False)
         self.dynamic = [self.now, self.now_pk, *self.speed_lines]
+        self.legend_g = None
 
     def update(self, state: FlutterState) -> bool:
         """Move the artists to `state`; True if more than the speed changed (a full redraw is due)."""
@@ -922,8 +942,9 @@ class FlutterFigure:
         re_lo, re_hi = min(np.min(spread.real), -0.05), max(np.max(spread.real), 0.05)
         pad = 0.1 * (re_hi - re_lo)
         self.ax_locus.set_xlim(re_lo - pad, re_hi + pad)
-        self.ax_locus.set_ylim(0, 1.15 * np.max(spread.imag))
-        self.ax_locus.legend(loc="upper left", fontsize=8)
+        top = 1.15 * np.max(spread.imag)
+        self.ax_locus.set_ylim(-0.04 * top, top)             # the real roots (Im p = 0) whole, not cut in half
+        self.ax_locus.legend(loc="best", fontsize=8)
         m = state.pk.shape[1]
         for n, line in enumerate(self.pk_lines):
             mode, panel = n % 4, n // 4
@@ -951,10 +972,13 @@ class FlutterFigure:
         self.ax_g.set_ylim(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo))
         self.ax_w.set_xlim(0, state.speeds[-1])
         self.ax_w.set_ylim(0, 1.15 * max(np.max(state.pk.imag), np.max(w, initial=0)))
-        self.ax_g.set_title("V-g and V-$\\omega$: p-k (lines) against the state equation (dots)")
-        self.ax_g.legend([self.pk_lines[0], self.ss_g, self.flutter_g],
-                         [f"p-k, {state.reference}", f"state equation, {state.model_name}", "flutter points"],
-                         loc="lower left", fontsize=8)
+        # Above the axes, so that it covers no curve whatever the structure; the state equation's model
+        # is the one the controls and the summary name.
+        self.legend_g = self.ax_g.legend(
+            [self.pk_lines[0], self.ss_g, self.flutter_g, self.speed_lines[0]],
+            [f"p-k, {state.reference}", "state equation", "flutter points", "speed $U$"],
+            loc="lower left", bbox_to_anchor=(0.0, 1.02), ncol=2, fontsize=8, borderaxespad=0.0,
+            columnspacing=1.2, handlelength=1.6, markerscale=1.0)
 
     def draw_dynamic(self, fig) -> None:
         for artist in self.dynamic:
@@ -970,6 +994,24 @@ def draw_flutter_state(state: FlutterState, fig=None):
     return fig
 
 
+def flutter_structure(system: str) -> str:
+    """A sentence on the structure of `system` that the sliders do not set (for the wing: all of it)."""
+    if system not in FLUTTER_SYSTEMS:
+        raise ValueError(f"system must be one of {FLUTTER_SYSTEMS}; got {system!r}")
+    if system == "typical section":
+        return (f"The typical section (notebook 10, section 1): mass centre at e = {SECTION_E:g} and "
+                f"r² = {SECTION_R2:.2f} about the elastic axis, fixed; μ, ω_h / ω_θ and a on the sliders; "
+                "ω_ref = ω_θ.")
+    structure = example.structure()
+    names = [mode.name for mode in example.modes()]
+    hz = example.NATURAL_FREQUENCIES
+    return ("The AR = 6 wing, with our structure (notebook 10, section 2), not the paper's: natural frequencies "
+            + ", ".join(f"{f:g} Hz ({n})" for f, n in zip(hz, names))
+            + f", ω_ref = {example.REFERENCE_FREQUENCY:g} Hz; generalized masses "
+            + ", ".join(f"{m:.3g}" for m in np.diag(structure.M))
+            + f" (Eq. 3); ν = {structure.nu:.4f}. The section's μ, ω_h / ω_θ and a are not used for the wing.")
+
+
 #: What a viewer that cannot run the flutter explorer shows where it will be.
 FLUTTER_PLACEHOLDER = "The flutter explorer: its controls and live plots appear here when the cells are run."
 
@@ -980,24 +1022,27 @@ def flutter_explorer(system: str = "typical section", U: float = 2.0, p: int = 2
     V-omega of p-k beside the state equation's roots, and each flutter speed.  Updated in place."""
     import ipywidgets as w
 
-    from . import plotting
-
     style = {"description_width": "initial"}
-    narrow = w.Layout(width="290px", max_width="100%")
+
+    def narrow():         # one Layout each: the section's sliders are hidden on their own
+        return w.Layout(width="290px", max_width="100%")
+
     c_system = w.Dropdown(options=FLUTTER_SYSTEMS, value=system, description="system", style=style,
                           layout=w.Layout(width="230px", max_width="100%"))
     c_U = w.FloatSlider(value=U, min=0.05, max=FLUTTER_U_MAX[system], step=0.01, description="speed U",
-                        continuous_update=True, readout_format=".2f", style=style, layout=narrow)
+                        continuous_update=True, readout_format=".2f", style=style, layout=narrow())
     c_mu = w.FloatSlider(value=20.0, min=5.0, max=100.0, step=1.0, description="mass ratio μ",
-                         continuous_update=False, readout_format=".0f", style=style, layout=narrow)
+                         continuous_update=False, readout_format=".0f", style=style, layout=narrow())
     c_sigma = w.FloatSlider(value=0.4, min=0.1, max=1.2, step=0.01, description="ω_h / ω_θ",
-                            continuous_update=False, readout_format=".2f", style=style, layout=narrow)
+                            continuous_update=False, readout_format=".2f", style=style, layout=narrow())
     c_a = w.FloatSlider(value=-0.2, min=-0.55, max=0.35, step=0.01, description="elastic axis a",
-                        continuous_update=False, readout_format=".2f", style=style, layout=narrow)
+                        continuous_update=False, readout_format=".2f", style=style, layout=narrow())
     c_p = slider("order p", 0, FLUTTER_P_MAX[system], p)
-    c_p.layout = narrow
+    c_p.layout = narrow()
     c_static = w.Checkbox(value=static, description="static condition (Eq. 28)", indent=False,
                           layout=w.Layout(width="auto"))
+    structure = w.HTML()
+    structure.add_class("aw-structure")
     summary = w.HTML()
     summary.add_class("aw-summary")
     plotting.use_style()
@@ -1006,30 +1051,34 @@ def flutter_explorer(system: str = "typical section", U: float = 2.0, p: int = 2
     panels = FlutterFigure(fig_locus.add_subplot(1, 1, 1), ax_g, fig_vg.add_subplot(2, 1, 2, sharex=ax_g),
                            animated=True)
     fig_locus.subplots_adjust(left=0.17, right=0.96, top=0.92, bottom=0.13)
-    fig_vg.subplots_adjust(left=0.17, right=0.97, top=0.92, bottom=0.13, hspace=0.12)
+    fig_vg.subplots_adjust(left=0.17, right=0.97, top=0.86, bottom=0.13, hspace=0.12)   # the legend on top
     blitters = [_Blitter(fig_locus, panels.draw_dynamic), _Blitter(fig_vg, panels.draw_dynamic)]
-    busy = []
+    serial = _Serial()
 
     def update(*_):
-        if busy:
-            return
-        state = flutter_state(c_system.value, c_U.value, c_p.value, c_static.value, c_mu.value, c_sigma.value,
-                              c_a.value)
-        summary.value = f"<p>{state.summary}</p>"
-        full = panels.update(state)
-        for blitter in blitters:
-            blitter.refresh(full)
+        with serial:
+            if serial.holding:
+                return
+            state = flutter_state(c_system.value, c_U.value, c_p.value, c_static.value, c_mu.value, c_sigma.value,
+                                  c_a.value)
+            summary.value = f"<p>{state.summary}</p>"
+            full = panels.update(state)
+            for blitter in blitters:
+                blitter.refresh(full)
 
     def new_system(change):
-        busy.append(True)
-        try:
-            section = change["new"] == "typical section"
-            for c in (c_mu, c_sigma, c_a):
-                c.disabled = not section
-            c_U.max = FLUTTER_U_MAX[change["new"]]
-            c_p.max = FLUTTER_P_MAX[change["new"]]
-        finally:
-            busy.clear()
+        with serial:
+            serial.holding = True
+            try:
+                section = change["new"] == "typical section"
+                for c in (c_mu, c_sigma, c_a):      # the section's own: hidden for the wing, not shown greyed
+                    c.disabled = not section
+                    c.layout.display = None if section else "none"
+                structure.value = f"<p><i>{flutter_structure(change['new'])}</i></p>"
+                c_U.max = FLUTTER_U_MAX[change["new"]]
+                c_p.max = FLUTTER_P_MAX[change["new"]]
+            finally:
+                serial.holding = False
 
     c_system.observe(new_system, names="value")
     for control in (c_system, c_U, c_mu, c_sigma, c_a, c_p, c_static):
@@ -1039,10 +1088,10 @@ def flutter_explorer(system: str = "typical section", U: float = 2.0, p: int = 2
     row = w.Layout(display="flex", flex_flow="row wrap", align_items="center", grid_gap="4px 16px")
     controls = w.HBox([c_system, c_U, c_p, c_static, c_mu, c_sigma, c_a], layout=row)
     figures = w.HBox([fig_locus.canvas, fig_vg.canvas, css], layout=w.Layout(flex_flow="row wrap"))
-    box = _placeholder_box([controls, summary, figures], FLUTTER_PLACEHOLDER)
+    box = _placeholder_box([controls, structure, summary, figures], FLUTTER_PLACEHOLDER)
     box.add_class("aw-flutter")
     box.add_class("aw-live")
     box.controls = {"system": c_system, "U": c_U, "mu": c_mu, "sigma": c_sigma, "a": c_a, "p": c_p,
                     "static": c_static}
-    box.figures, box.summary, box.panels = (fig_locus, fig_vg), summary, panels
+    box.figures, box.summary, box.structure, box.panels = (fig_locus, fig_vg), summary, structure, panels
     return box

@@ -70,9 +70,11 @@ def test_every_notebook_is_in_the_edition_and_no_solution_survives(edition):
     for name in NOTEBOOKS:
         nb = json.loads((edition / name).read_text())
         committed = json.loads((ROOT / "notebooks" / name).read_text())
-        n_solutions = sum("solution" in c.get("metadata", {}).get("tags", []) for c in committed["cells"])
-        assert len(nb["cells"]) == len(committed["cells"]) - n_solutions
-        assert not any("solution" in c.get("metadata", {}).get("tags", []) for c in nb["cells"]), name
+        removed = {"solution", "solution-note"}       # the solutions, and the note that says where they are
+        n_removed = sum(bool(removed & set(c.get("metadata", {}).get("tags", []))) for c in committed["cells"])
+        assert len(nb["cells"]) == len(committed["cells"]) - n_removed
+        assert not any(removed & set(c.get("metadata", {}).get("tags", [])) for c in nb["cells"]), name
+        assert "Show the solution" not in json.dumps(nb), f"{name} points to solutions it does not have"
         text = outputs_text(nb)
         assert "Correct." not in text, name
         for form in answers.get(Path(name).stem, []):

@@ -255,3 +255,84 @@ def test_flutter_widget_updates_in_place():
     assert not np.array_equal(box.panels.locus.get_xydata(), locus)
     c["system"].value = "AR = 6 wing"
     assert c["mu"].disabled and c["p"].max == 3 and "vortex method" in box.summary.value
+    # The section's sliders are hidden, not shown greyed with the section's numbers; the wing's data are said.
+    assert all(c[name].layout.display == "none" for name in ("mu", "sigma", "a"))
+    assert all(c[name].layout.display is None for name in ("system", "U", "p", "static"))
+    assert "not used" in box.structure.value and "40 Hz (torsion)" in box.structure.value
+    c["system"].value = "typical section"
+    assert all(c[name].layout.display is None and not c[name].disabled for name in ("mu", "sigma", "a"))
+    assert "r² = 0.24" in box.structure.value
+
+
+def test_flutter_structure_states_the_wings_data():
+    text = W.flutter_structure("AR = 6 wing")
+    for hz, name in zip(aw.example.NATURAL_FREQUENCIES, ("bending", "torsion", "control")):
+        assert f"{hz:g} Hz ({name})" in text
+    assert f"ν = {aw.example.mass_ratio():.4f}" in text
+    with pytest.raises(ValueError, match="system"):
+        W.flutter_structure("glider")
+
+
+@pytest.mark.parametrize("system", W.FLUTTER_SYSTEMS)
+def test_flutter_legends_cover_no_curve(system):
+    """The V-g legend sits above both diagrams, inside the figure; the root locus's covers no root."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    box = W.flutter_explorer(system)
+    fig_locus, fig_vg = box.figures
+    for fig in box.figures:
+        fig.canvas.draw()
+    panels = box.panels
+    legend = panels.legend_g.get_window_extent()
+    for ax in (panels.ax_g, panels.ax_w):
+        assert legend.y0 >= ax.get_window_extent().y1, "the V-g legend overlaps a diagram"
+    assert fig_vg.bbox.contains(legend.x0, legend.y0) and fig_vg.bbox.contains(legend.x1, legend.y1)
+    box_locus = panels.ax_locus.get_legend().get_window_extent()
+    points = panels.ax_locus.transData.transform(panels.locus.get_xydata())
+    inside = ((points[:, 0] > box_locus.x0) & (points[:, 0] < box_locus.x1)
+              & (points[:, 1] > box_locus.y0) & (points[:, 1] < box_locus.y1))
+    assert not inside.any(), f"the root locus's legend covers {inside.sum()} roots"
+
+
+@pytest.mark.parametrize("make, control, value", [
+    (lambda: W.flutter_explorer(), "U", 2.5),
+    (lambda: W.explorer(), "p", 2),
+], ids=["flutter explorer", "explorer"])
+def test_updates_from_two_threads_draw_one_at_a_time(make, control, value):
+    """ipykernel 7 may handle widget messages on a second thread while the first still draws; two draws of
+    one figure at once sent a half-drawn frame.  Here a draw is held open while a second thread moves a
+    control: its drawing must wait for the first to end."""
+    import threading
+    import time
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    box = make()
+    active, seen, drawing = [0], [], threading.Event()
+
+    def held(paint):
+        def wrapper(*args, **kwargs):
+            active[0] += 1
+            seen.append(active[0])
+            drawing.set()
+            time.sleep(0.3)
+            try:
+                return paint(*args, **kwargs)
+            finally:
+                active[0] -= 1
+        return wrapper
+
+    for fig in box.figures:
+        fig.canvas.syncing_data_url = False                 # as with a front end: draws, not draw requests
+        fig.canvas.draw, fig.canvas.blit_whole = held(fig.canvas.draw), held(fig.canvas.blit_whole)
+    static = box.controls["static"]
+    first = threading.Thread(target=lambda: setattr(static, "value", not static.value))     # a full redraw
+    first.start()
+    assert drawing.wait(30)
+    second = threading.Thread(target=lambda: setattr(box.controls[control], "value", value))
+    second.start()
+    first.join(30)
+    second.join(30)
+    assert len(seen) >= 3 and max(seen) == 1, f"draws overlapped: {seen}"
