@@ -368,8 +368,10 @@ class ExplorerFigure:
                                 label="unstable pole", **dyn)
         self.empty = ax.text(0.5, 0.5, "", ha="center", va="center", transform=ax.transAxes, **dyn)
         plotting.label_pole_axes(ax)
-        ax.set_title("poles $\\lambda$ of the model (eigenvalues of $F$)")
-        ax.legend(loc="upper left", fontsize=8)
+        # The legend above the axes, under the title: the poles move with p, and no corner stays free.
+        ax.set_title("poles $\\lambda$ of the model (eigenvalues of $F$)", pad=36)
+        self.legend = ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.02), ncol=2, fontsize=8, borderaxespad=0.0,
+                                columnspacing=1.2, handlelength=1.6)
         styles = {"0th order": ("C5", ":", False), "model": ("C0", "-", animated), "mismatch": ("0.55", "--", animated)}
         self.lines = {}
         for slot, (color, ls, anim) in styles.items():
@@ -650,7 +652,7 @@ def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, ele
     panels = ExplorerFigure(fig_poles.add_subplot(1, 1, 1), (ax_amp, fig_bode.add_subplot(2, 1, 2, sharex=ax_amp)),
                             animated=True)
     blitters = [_Blitter(fig_poles, panels.draw_dynamic), _Blitter(fig_bode, panels.draw_dynamic)]
-    fig_poles.subplots_adjust(left=0.17, right=0.96, top=0.92, bottom=0.13)
+    fig_poles.subplots_adjust(left=0.17, right=0.96, top=0.80, bottom=0.13)   # the legend and title on top
     fig_bode.subplots_adjust(left=0.17, right=0.97, top=0.92, bottom=0.13, hspace=0.12)
 
     serial = _Serial()

@@ -273,6 +273,21 @@ def test_flutter_structure_states_the_wings_data():
         W.flutter_structure("glider")
 
 
+@pytest.mark.parametrize("source", ["printed Table 1", W.DEFAULT_SOURCE])
+def test_the_pole_maps_legend_covers_no_pole(source):
+    """Above the axes and under the title, inside the figure, whatever p moves the poles to."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    box = W.explorer(source)
+    fig = box.figures[0]
+    fig.canvas.draw()
+    legend = box.panels.legend.get_window_extent()
+    assert legend.y0 >= box.panels.ax_poles.get_window_extent().y1, "the pole map's legend overlaps the axes"
+    assert legend.y1 <= box.panels.ax_poles.title.get_window_extent().y0 + 1, "the legend covers the title"
+    assert fig.bbox.contains(legend.x0, legend.y0) and fig.bbox.contains(legend.x1, legend.y1)
+
+
 @pytest.mark.parametrize("system", W.FLUTTER_SYSTEMS)
 def test_flutter_legends_cover_no_curve(system):
     """The V-g legend sits above both diagrams, inside the figure; the root locus's covers no root."""
