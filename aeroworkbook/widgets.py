@@ -132,7 +132,7 @@ for _grid in example.GRIDS:
 # reference, with the same model from our lattice's data beside it.
 register(DataSource(
     name="printed Table 1", phrase="the printed Table 1", data=paper.table1,
-    reference=lambda: _lattice_reference(_REF, f"vortex method (our lattice {_REF[0]} x {_REF[1]}, not the paper's)",
+    reference=lambda: _lattice_reference(_REF, f"vortex method (ours, {_REF[0]} x {_REF[1]}; not the paper's)",
                                          with_data=True)))
 
 
@@ -370,8 +370,8 @@ class ExplorerFigure:
         plotting.label_pole_axes(ax)
         # The legend above the axes, under the title: the poles move with p, and no corner stays free.
         ax.set_title("poles $\\lambda$ of the model (eigenvalues of $F$)", pad=36)
-        self.legend = ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.02), ncol=2, fontsize=8, borderaxespad=0.0,
-                                columnspacing=1.2, handlelength=1.6)
+        self.pole_legend = ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.02), ncol=2, fontsize=8,
+                                     borderaxespad=0.0, columnspacing=1.2, handlelength=1.6)
         styles = {"0th order": ("C5", ":", False), "model": ("C0", "-", animated), "mismatch": ("0.55", "--", animated)}
         self.lines = {}
         for slot, (color, ls, anim) in styles.items():
@@ -425,18 +425,32 @@ class ExplorerFigure:
         self.ax_amp.set_ylabel("amplitude ratio [dB]" if frame.db else "amplitude ratio")
         i, j = state.element
         names = state.mode_names
-        self.ax_amp.set_title(f"$A_{{{i + 1}{j + 1}}}$: {names[i]} due to {names[j]}")
+        self.ax_amp.set_title(f"$A_{{{i + 1}{j + 1}}}$: {names[i]} due to {names[j]}", pad=36)
         labels = [(self.lines["0th order"][0], "0th order"), (self.lines["model"][0], "finite-state model")]
         if state.mismatch:
-            labels.append((self.lines["mismatch"][0], "same model, from the reference's data"))
+            labels.append((self.lines["mismatch"][0], state.mismatch))
         labels.append((self.ref_points[0], label))
-        self.ax_amp.legend(*zip(*labels), loc="best", fontsize=8)
+        # Above the axes, under the title, as on the pole map: inside, no corner is free for every element.
+        self.bode_legend = self.ax_amp.legend([_legend_key(line) for line, _ in labels], [text for _, text in labels],
+                                         loc="lower left", bbox_to_anchor=(0.0, 1.02), ncol=2, fontsize=7.5,
+                                         borderaxespad=0.0, columnspacing=1.0, handlelength=1.6)
 
     def draw_dynamic(self, fig) -> None:
         """Draw this figure's animated artists (after a full draw, or over the restored background)."""
         for artist in self.dynamic:
             if artist.figure is fig and artist.get_visible():
                 fig.draw_artist(artist)
+
+
+def _legend_key(line):
+    """A legend entry drawn like `line`: a legend copies its artist's visibility, and a curve hidden when
+    the legend is made (the mismatch curve, before its first update) would leave its entry blank."""
+    from matplotlib.lines import Line2D
+
+    key = Line2D([], [])
+    key.update_from(line)
+    key.set_visible(True)
+    return key
 
 
 class _Blitter:
@@ -653,7 +667,7 @@ def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, ele
                             animated=True)
     blitters = [_Blitter(fig_poles, panels.draw_dynamic), _Blitter(fig_bode, panels.draw_dynamic)]
     fig_poles.subplots_adjust(left=0.17, right=0.96, top=0.80, bottom=0.13)   # the legend and title on top
-    fig_bode.subplots_adjust(left=0.17, right=0.97, top=0.92, bottom=0.13, hspace=0.12)
+    fig_bode.subplots_adjust(left=0.17, right=0.97, top=0.80, bottom=0.13, hspace=0.12)
 
     serial = _Serial()
 

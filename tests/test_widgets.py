@@ -58,7 +58,7 @@ def test_printed_table1_mismatch_is_drawn_and_labelled():
     same model from our lattice's data beside it and the gap called a difference in the data."""
     s = W.explorer_state("printed Table 1", p=2, static=True, element=(1, 1))
     label = s.reference[0]
-    assert "our lattice" in label and "not the paper's" in label
+    assert "ours" in label and "not the paper's" in label
     assert s.mismatch == "same model, from the reference's data"
     twin = dict(s.curves)[s.mismatch]
     # the explorer's build above already reported these data (once per data set); the model says it too
@@ -274,18 +274,22 @@ def test_flutter_structure_states_the_wings_data():
 
 
 @pytest.mark.parametrize("source", ["printed Table 1", W.DEFAULT_SOURCE])
-def test_the_pole_maps_legend_covers_no_pole(source):
-    """Above the axes and under the title, inside the figure, whatever p moves the poles to."""
+def test_the_explorers_legends_cover_no_curve(source):
+    """The pole map's and the Bode plot's legends lie above their axes and under their titles, inside the
+    figure, whatever p and the element do to the curves; every entry has its mark (none left blank)."""
     import matplotlib
 
     matplotlib.use("Agg")
     box = W.explorer(source)
-    fig = box.figures[0]
-    fig.canvas.draw()
-    legend = box.panels.legend.get_window_extent()
-    assert legend.y0 >= box.panels.ax_poles.get_window_extent().y1, "the pole map's legend overlaps the axes"
-    assert legend.y1 <= box.panels.ax_poles.title.get_window_extent().y0 + 1, "the legend covers the title"
-    assert fig.bbox.contains(legend.x0, legend.y0) and fig.bbox.contains(legend.x1, legend.y1)
+    for fig, legend, ax in ((box.figures[0], "pole_legend", box.panels.ax_poles),
+                            (box.figures[1], "bode_legend", box.panels.ax_amp)):
+        fig.canvas.draw()
+        entry = getattr(box.panels, legend)
+        extent = entry.get_window_extent()
+        assert extent.y0 >= ax.get_window_extent().y1, f"the {legend} overlaps its axes"
+        assert extent.y1 <= ax.title.get_window_extent().y0 + 1, f"the {legend} covers the title"
+        assert fig.bbox.contains(extent.x0, extent.y0) and fig.bbox.contains(extent.x1, extent.y1), legend
+        assert all(h.get_visible() for h in entry.legend_handles), f"a blank entry in the {legend}"
 
 
 @pytest.mark.parametrize("system", W.FLUTTER_SYSTEMS)
