@@ -53,7 +53,7 @@ def pole_map(models, labels=None, ax=None, spread=None):
     ax.set_xlim(re_min, re_max)
     ax.set_ylim(-im_max, im_max)
     label_pole_axes(ax)
-    ax.legend(loc="upper left", fontsize=8)
+    ax.legend(loc="best", fontsize=8)       # where it covers the fewest poles (a fixed corner covered some)
     return ax
 
 
