@@ -185,8 +185,8 @@ class ExplorerState:
         if self.model is None:
             return f"<p class='aw-message'><b>Not available.</b> {self.message}</p>"
         cell = "style='padding: 0 14px; text-align: right'"
-        head = (f"<table class='aw-poles'><thead><tr><th {cell}>pole</th><th {cell}>Re</th><th {cell}>Im</th>"
-                f"<th {cell}>stable</th></tr></thead><tbody>")
+        head = (f"<table class='aw-poles'><thead><tr><th {cell}>pole</th><th {cell}>Re λ [V/b]</th>"
+                f"<th {cell}>Im λ [V/b]</th><th {cell}>stable</th></tr></thead><tbody>")
         body = "".join(f"<tr><td {cell}>{n}</td><td {cell}>{re}</td><td {cell}>{im}</td><td {cell}>{st}</td></tr>"
                        for n, re, im, st in self.pole_table())
         return head + body + "</tbody></table>"
