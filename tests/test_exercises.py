@@ -154,14 +154,10 @@ SOLUTION_FIRST_LINE = "# Solution: try the exercise first."
 
 
 def _with_solutions():
-    """The notebooks with solution cells; notebook 12 still has the older note and first lines (strict: this
-    fails once it has them, so that the mark goes)."""
+    """The notebooks with solution cells."""
     for path in sorted((ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb")):
-        if '"solution"' not in path.read_text():
-            continue
-        marks = [pytest.mark.xfail(strict=True, reason="the note and the first lines are not in the common form")
-                 ] if path.stem == "12-your-own-wing" else []
-        yield pytest.param(path, id=path.stem[:2], marks=marks)
+        if '"solution"' in path.read_text():
+            yield pytest.param(path, id=path.stem[:2])
 
 
 @pytest.mark.parametrize("path", _with_solutions())
