@@ -196,3 +196,13 @@ def test_each_exercise_is_followed_by_its_hidden_solution():
                 assert jupyter.get("source_hidden") is True, f"{path.name} cell {i}: solution not collapsed"
                 if cell["cell_type"] == "code":
                     assert jupyter.get("outputs_hidden") is True, f"{path.name} cell {i}: solution output shown"
+
+
+def test_an_answer_wrong_in_its_last_figure_is_told_so():
+    # 31.6 for 31.49 (3 figures asked, 3 given): not "close: give more figures", and not "N are asked"
+    # as if it had fewer; it agrees to 2 figures and its last one is off.
+    ex = aw.exercises.find("own_wing_flutter_high")
+    value = float(f"{ex.answer:.3g}") + 0.1
+    feedback = ex.check(value)
+    assert not feedback and not feedback.close
+    assert "check the last figure" in str(feedback) and "are asked" not in str(feedback)

@@ -397,8 +397,8 @@ class Exercise:
             if self.kind.agrees(value, slip, digits):
                 return not_yet(message)
         if near:
-            return not_yet(f"this agrees with the answer to {_figures(digits - 1)}, but {digits} are asked: "
-                           + self.hint[:1].lower() + self.hint[1:])
+            return not_yet(f"this agrees with the answer to {_figures(digits - 1)} but not to the {digits} asked; "
+                           "check the last figure: " + self.hint[:1].lower() + self.hint[1:])
         return not_yet(self.hint)
 
     def __call__(self, answer) -> Feedback:
