@@ -13,13 +13,12 @@ structure (a coarse beam model), its modes tabulated on a structural grid, and i
 
 Nothing here is the paper's: it is a worked example of the paper's method on a wing a reader might
 bring.  The DLM tables are computed by ``python scripts/make_swept_wing_data.py`` (PanelAero, the
-extra ``[dlm]``, about 25 minutes) and shipped in aeroworkbook/data, each with a fingerprint of the
-modes it was computed for; `dlm_table` refuses a table whose modes are not today's.
+extra ``[dlm]``, about 25 minutes) and shipped in aeroworkbook/data, each with the values of the modes it
+was computed for at a few panel points; `dlm_table` refuses a table whose modes are not today's.
 """
 
 from __future__ import annotations
 
-import hashlib
 import math
 from functools import lru_cache
 from pathlib import Path
@@ -34,7 +33,7 @@ __all__ = ["WING", "HINGE", "FLAP_INBOARD", "FLAP", "ELASTIC_AXIS", "SEMICHORD",
            "ROOT_EI", "ROOT_GJ", "AIR_DENSITY", "N_ELEMENTS",
            "FLAP_FREQUENCY_RATIO", "GRIDS", "GRID", "DLM_K", "beam", "structural_grid",
            "modes", "mass_per_area", "generalized_masses", "mass_ratio", "structure", "airspeed",
-           "data_file", "dlm_table", "modes_fingerprint", "STRIP_K", "strip_theory", "strip_table",
+           "data_file", "dlm_table", "modes_signature", "MODES_TOLERANCE", "STRIP_K", "strip_theory", "strip_table",
            "frequency_route"]
 
 #: The planform: root chord 2 (so b, the root semichord, is the unit of length), semispan 6,
@@ -182,17 +181,24 @@ def airspeed(speed: float) -> float:
     return float(speed) * SEMICHORD * beam().frequencies[1]
 
 
-def modes_fingerprint(grid=GRID, mode_list=None) -> str:
-    """SHA-256 of the modes (Z and dZ/dx) at the panel points of a DLM grid: which modes a table is for."""
+#: How close today's modes must be to those a shipped table was computed for (their largest |Z| is 1).
+MODES_TOLERANCE = 1e-9
+
+
+def modes_signature(grid=GRID, mode_list=None, points: int = 48) -> list:
+    """Z and dZ/dx of each mode at `points` panel points of a DLM grid (spread over the semispan): the
+    modes a table is for, as JSON numbers (12 significant figures).  Compared within MODES_TOLERANCE,
+    not by a hash, so that round-off of another machine's linear algebra does not refuse a good table."""
     nc, ns = grid
-    flap = FLAP
-    pg = panel_grid(WING, nc, ns, hinge=flap.hinge, span_lines=sorted({flap.inboard, flap.outboard}))
-    h = hashlib.sha256()
+    pg = panel_grid(WING, nc, ns, hinge=FLAP.hinge, span_lines=sorted({FLAP.inboard, FLAP.outboard}))
+    right = np.flatnonzero(pg["offset_j"][:, 1] > 0)
+    pick = right[np.linspace(0, right.size - 1, min(points, right.size)).round().astype(int)]
+    out = []
     for mo in (modes() if mode_list is None else mode_list):
-        for pts in (pg["offset_j"], pg["offset_l"]):
-            for arr in mo.evaluate(pts[:, 0], np.abs(pts[:, 1])):
-                h.update(np.round(np.asarray(arr, dtype=float), 10).tobytes())
-    return h.hexdigest()
+        for pts in (pg["offset_j"][pick], pg["offset_l"][pick]):
+            for arr in mo.evaluate(pts[:, 0], pts[:, 1]):
+                out.append([float(f"{v:.12g}") for v in np.asarray(arr, dtype=float)])
+    return out
 
 
 def data_file(grid=GRID) -> Path:
@@ -209,8 +215,10 @@ def dlm_table(grid=GRID) -> GAFTable:
     if grid not in GRIDS:
         raise ValueError(f"grid must be one of the shipped DLM grids {GRIDS}; got {grid!r}")
     table = read(data_file(grid))
-    stored = table.provenance.get("modes_sha256")
-    if stored != modes_fingerprint(grid):
+    stored = table.provenance.get("modes_check")
+    today = np.array(modes_signature(grid))
+    same = stored is not None and np.shape(stored) == today.shape
+    if not (same and np.allclose(stored, today, rtol=0, atol=MODES_TOLERANCE)):
         raise ValueError(f"{data_file(grid).name} was computed for other modes than aeroworkbook.swept.modes() "
                          "gives now: run python scripts/make_swept_wing_data.py")
     return table

@@ -5,8 +5,8 @@
 
 The wing, flap and modes of `aeroworkbook.swept` at Mach 0 and the reduced frequencies
 `swept.DLM_K` (k = 0 to 14), on each grid of `swept.GRIDS`, with the quartic kernel, written in the
-GAF format (`aeroworkbook.gaf`) with their provenance and the fingerprint of the modes they were
-computed for.  Neither the tests nor the notebooks run this script: they read the files it writes.
+GAF format (`aeroworkbook.gaf`) with their provenance and the values of the modes they were
+computed for at a few panel points.  Neither the tests nor the notebooks run this script: they read the files it writes.
 """
 
 from __future__ import annotations
@@ -41,7 +41,7 @@ def main():
             "date": datetime.date.today().isoformat(),
             "seconds": round(seconds),
             "modes": "aeroworkbook.swept.modes(): beam bending and torsion tabulated on the structural grid, the flap",
-            "modes_sha256": swept.modes_fingerprint(grid, modes),
+            "modes_check": swept.modes_signature(grid, modes),
         })
         out = gaf.write(GAFTable(table.k, table.A, table.mode_names, table.reference_length, provenance),
                         swept.data_file(grid))

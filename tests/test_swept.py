@@ -99,14 +99,16 @@ def test_the_shipped_dlm_tables_are_for_todays_modes(grid):
     np.testing.assert_array_equal(table.k, swept.DLM_K)
     assert table.mode_names == ("bending", "torsion", "flap")
     assert np.abs(table.A[0].imag).max() == 0.0
-    assert table.provenance["modes_sha256"] == swept.modes_fingerprint(grid)
+    np.testing.assert_allclose(table.provenance["modes_check"], swept.modes_signature(grid), rtol=0, atol=1e-12)
 
 
 def test_a_table_for_other_modes_is_refused(tmp_path, monkeypatch):
     from aeroworkbook import gaf
 
     table = swept.dlm_table(swept.GRIDS[0])
-    prov = dict(table.provenance, modes_sha256="0" * 64)
+    check = np.array(table.provenance["modes_check"])
+    check[0, 0] += 1e-6                                         # a mode that moved by 1e-6 of its largest value
+    prov = dict(table.provenance, modes_check=check.tolist())
     path = tmp_path / "t.json"
     gaf.write(gaf.GAFTable(table.k, table.A, table.mode_names, 1.0, prov), path)
     monkeypatch.setattr(swept, "data_file", lambda grid=None: path)
