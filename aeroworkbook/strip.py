@@ -150,14 +150,22 @@ class StripTheory:
         alpha0 = self.Px[:, :, 0] + self.Px[:, :, 1]                      # (m_j, strips)
         alpha1 = self.Pz[:, :, 0] + self.Pz[:, :, 1]
         # The part without C: -P_1 I_0 + sum_n a_n I_n, a_n = P_n + (jk b / 2n)(P_(n-1) - P_(n+1)), P = Px + jk Pz.
-        def proj(Pc):
+        def proj(Pc):                                                      # sum_n I_n,i Pc_j,n over the strips
             return np.einsum("isn,jsn,s->ij", self.In, Pc, per_strip)
-        lo = lambda P: P[:, :, 1:N + 1]                                   # noqa: E731
-        d = lambda P: (P[:, :, 0:N] - P[:, :, 2:N + 2]) * self.b[None, :, None] / (2 * nn)   # noqa: E731
-        I0P1 = lambda P: np.einsum("is,js,s->ij", self.I0, P[:, :, 1], per_strip)          # noqa: E731
-        poly0 = -I0P1(self.Px) + proj(lo(self.Px))                         # coefficient of 1
-        poly1 = -I0P1(self.Pz) + proj(lo(self.Pz)) + proj(d(self.Px))     # of jk
-        poly2 = proj(d(self.Pz))                                           # of (jk)^2
+
+        def terms(P):                                                      # P_n, n = 1 .. N
+            return P[:, :, 1:N + 1]
+
+        def differences(P):                                                # (b / 2n)(P_(n-1) - P_(n+1))
+            return (P[:, :, 0:N] - P[:, :, 2:N + 2]) * self.b[None, :, None] / (2 * nn)
+
+        def first(P):                                                      # I_0,i P_1,j over the strips
+            return np.einsum("is,js,s->ij", self.I0, P[:, :, 1], per_strip)
+
+        poly0 = -first(self.Px) + proj(terms(self.Px))                                     # coefficient of 1
+        poly1 = -first(self.Pz) + proj(terms(self.Pz)) + proj(differences(self.Px))        # of jk
+        poly2 = proj(differences(self.Pz))                                                 # of (jk)^2
+
         # C's part: sum_n c_n b^-n (jk)^-n (alpha_0 + jk alpha_1).
         def circ(power_of_b, coef, alpha):
             return coef * np.einsum("is,js,s->ij", self.I0, alpha * self.b[None, :] ** power_of_b, per_strip)
