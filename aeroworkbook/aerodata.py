@@ -282,9 +282,10 @@ def _errors(name: str, value, shape: tuple) -> np.ndarray:
 
 
 def _summary(error, value) -> float:
-    """One relative precision from errors per entry: the largest error over the largest entry."""
-    scale = float(np.abs(value).max())
-    return clipped_precisions([float(np.max(error)) / scale if scale > 0 else EXACT])[0]
+    """One relative precision from errors per entry: the largest error over the largest entry (0.5, not
+    known at all, when every entry is zero and the error is not)."""
+    scale, worst = float(np.abs(value).max()), float(np.max(error))
+    return clipped_precisions([worst / scale if scale > 0 else (0.5 if worst > 0 else EXACT)])[0]
 
 
 def reduced_frequencies(k) -> np.ndarray:
@@ -335,13 +336,6 @@ def clipped_precisions(rel) -> tuple:
     """Relative errors as AeroData precisions: each at least eps and at most 0.5 (beyond that a number is
     not known at all, and the conditioning says "more than 100 %" either way)."""
     return tuple(np.clip(np.asarray(rel, dtype=float), EXACT, 0.5).tolist())
-
-
-def static_precision(error_A0, minus_int_phi) -> float:
-    """The relative precision of -int Phi = A0 - (the steady force) as far as its producer knows it: the
-    largest estimated error of A0 over max |-int Phi| (the steady force itself taken as exact)."""
-    scale = np.abs(minus_int_phi).max()
-    return clipped_precisions([np.max(error_A0) / scale if scale > 0 else 0.5])[0]
 
 
 def markov_support(rel_markov, max_error: float) -> tuple:

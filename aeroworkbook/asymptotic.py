@@ -55,7 +55,7 @@ from types import MappingProxyType
 import numpy as np
 from numpy.polynomial import chebyshev as cheb
 
-from .aerodata import AeroData, clipped_precisions, coefficient_names, markov_support, relative_errors, static_precision
+from .aerodata import AeroData, coefficient_names, markov_support, relative_errors
 from .gaf import GAFTable
 
 __all__ = ["fit", "AsymptoticFit", "WINDOWS", "DEGREE_OFFSETS", "taylor_at_zero"]
@@ -244,9 +244,8 @@ def fit(table, A=None, n_markov: int = 4, windows=WINDOWS, degree_offsets=DEGREE
     data = AeroData(
         A2=A2, A1=A1, A0=A0, markov=est[3:], minus_int_phi=None if steady is None else A0 - steady,
         mode_names=table.mode_names, source=f"asymptotic series (23) fitted to {code}",
-        markov_precision=clipped_precisions(rel[3:]),
-        # -int Phi = A0 - A(0): the fit knows the error of A0, not the table's own error at k = 0
-        static_precision=None if steady is None else static_precision(err[2], A0 - steady),
+        # the precisions follow from the errors; -int Phi = A0 - A(0): the fit knows the error of A0,
+        # not the table's own error at k = 0
         markov_error=err[3:], static_error=None if steady is None else err[2],
         meta={"producer": "aeroworkbook.asymptotic.fit", "k_max": float(table.k[-1]), "windows": tuple(windows),
               "degree_offsets": tuple(offsets)},

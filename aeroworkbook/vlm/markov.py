@@ -30,14 +30,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from ..aerodata import (
-    AeroData,
-    clipped_precisions,
-    coefficient_names,
-    markov_support,
-    relative_errors,
-    static_precision,
-)
+from ..aerodata import AeroData, coefficient_names, markov_support, relative_errors
 from .fits import WINDOWS, derivatives_at_zero
 
 __all__ = ["derivatives_at_zero", "richardson", "aero_data", "lattice_result", "LatticeResult", "WINDOWS"]
@@ -213,9 +206,7 @@ def lattice_result(lattice, modes, n_markov: int = 4, max_error: float = 0.1, wi
         A2=A2, A1=A1, A0=A0, markov=est[3:], minus_int_phi=A0 - r["steady"],
         mode_names=tuple(mo.name for mo in modes),
         source=f"vortex lattice {lattice!r}",
-        markov_precision=clipped_precisions(rel[3:]),
-        static_precision=static_precision(err[2], A0 - r["steady"]),
-        markov_error=err[3:], static_error=err[2],
+        markov_error=err[3:], static_error=err[2],            # the precisions follow from the errors
         meta={"producer": "aeroworkbook.vlm.lattice_result", "lattice": repr(lattice),
               "n_markov": int(n_markov), "windows": tuple(float(T) for T in windows)},
     )
