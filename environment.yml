@@ -11,6 +11,7 @@ dependencies:
   - matplotlib==3.11.2
   - ipywidgets==8.1.9
   - ipympl==0.10.0
+  - threadpoolctl==3.8.0
   - jupyterlab==4.6.7
   - ipykernel==7.4.0
   - nbconvert==7.18.0

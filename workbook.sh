@@ -5,7 +5,10 @@
 #                              made from notebooks/ once; 'lab --fresh' remakes it, the old one kept in work.previous/)
 #   bash workbook.sh app       the explorer as a web app (Voila), app/explorer.ipynb
 #   bash workbook.sh test      run every test: ruff, the unit tests and strict nbval on the notebooks
-#   bash workbook.sh execute   re-execute every notebook in place (after a change that moves a number)
+#   bash workbook.sh variants [NAME...] [-- PYTEST-ARGS]   the unit tests and strict nbval under settings that
+#                              stand for other machines, each with a fresh cache: threads-1, threads-2, prescott,
+#                              no-x86-v3 (default: all four; see README, "Every machine")
+#   bash workbook.sh execute [NOTEBOOK...]   re-execute every notebook (or the ones named) in place
 #   bash workbook.sh student DIR   write the student edition to DIR: the notebooks without their solution cells
 #   bash workbook.sh book      build the HTML book from the executed notebooks into build/book/html
 #   bash workbook.sh setup     only create or update the environment
@@ -87,12 +90,46 @@ case "$cmd" in
         "$VENV/bin/ruff" check .
         # pytest's options (strict nbval, the sanitizer, the test paths) are in pyproject.toml.
         exec "$PY" -m pytest "$@" ;;
+    variants)
+        setup
+        names=()
+        while [ $# -gt 0 ] && [ "$1" != "--" ]; do names+=("$1"); shift; done
+        [ "${1:-}" = "--" ] && shift
+        [ ${#names[@]} -gt 0 ] || names=(threads-1 threads-2 prescott no-x86-v3)
+        # Some processors need OPENBLAS_CORETYPE (or OPENBLAS_L2_SIZE) set: leave them as they are and skip
+        # the variant that would change the kernel.
+        machine_sets_kernel=""
+        [ -n "${OPENBLAS_CORETYPE:-}${OPENBLAS_L2_SIZE:-}" ] && machine_sets_kernel=1
+        failed=() skipped=() passed=()
+        for name in "${names[@]}"; do
+            case "$name" in
+                threads-1) setting=(OPENBLAS_NUM_THREADS=1) ;;
+                threads-2) setting=(OPENBLAS_NUM_THREADS=2) ;;
+                prescott) setting=(OPENBLAS_CORETYPE=Prescott) ;;   # OpenBLAS's generic x86-64 kernels
+                no-x86-v3) setting=(NPY_DISABLE_CPU_FEATURES=X86_V3) ;;  # numpy without its AVX2/FMA loops
+                *) die "unknown variant '$name' (threads-1, threads-2, prescott, no-x86-v3)" ;;
+            esac
+            if [ "$name" = prescott ] && [ -n "$machine_sets_kernel" ]; then
+                echo "workbook.sh: skipping variant $name: this machine sets OPENBLAS_CORETYPE/OPENBLAS_L2_SIZE" >&2
+                skipped+=("$name"); continue
+            fi
+            cache=$(mktemp -d)
+            echo "workbook.sh: variant $name (${setting[*]}), fresh cache" >&2
+            if env "${setting[@]}" AEROWORKBOOK_CACHE="$cache" "$PY" -m pytest -p no:cacheprovider "$@"; then
+                passed+=("$name")
+            else
+                failed+=("$name")
+            fi
+            rm -rf "$cache"
+        done
+        echo "workbook.sh: variants passed: ${passed[*]:-none}; failed: ${failed[*]:-none}; skipped: ${skipped[*]:-none}" >&2
+        [ ${#failed[@]} -eq 0 ] ;;
     execute)
         setup
-        mapfile -t notebooks < <(ls notebooks/[0-9][0-9]-*.ipynb)
+        if [ $# -gt 0 ]; then notebooks=("$@"); else mapfile -t notebooks < <(ls notebooks/[0-9][0-9]-*.ipynb); fi
         MPLBACKEND=module://matplotlib_inline.backend_inline \
             "$VENV/bin/jupyter" nbconvert --to notebook --execute --inplace \
-            --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.kernel_name=python3 "${notebooks[@]}" "$@" ;;
+            --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.kernel_name=python3 "${notebooks[@]}" ;;
     student)
         [ $# -eq 1 ] || die "usage: bash workbook.sh student DIR (the folder for the student edition)"
         setup

@@ -16,9 +16,18 @@ import numpy as np
 
 from . import validation as _v
 from .aerodata import AeroData
-from .realization import check_order, fold_poles, markov_sequence, match_poles, partial_realization, transition_matrix
+from .realization import (
+    check_order,
+    fold_poles,
+    markov_sequence,
+    match_poles,
+    partial_realization,
+    sequence_error,
+    transition_matrix,
+)
 
-__all__ = ["half_unit", "printed_digits", "perturb_rounding", "pole_spread", "PoleSpread", "match_poles"]
+__all__ = ["half_unit", "printed_digits", "perturb_rounding", "pole_spread", "PoleSpread", "match_poles",
+           "corners", "pole_cloud", "determined", "determined_complex"]
 
 
 def half_unit(x, digits: int) -> np.ndarray:
@@ -129,3 +138,111 @@ def pole_spread(data: AeroData, p: int, static: bool = False, n_samples: int = 2
     poles = np.linalg.eigvals(transition_matrix(seqs, p)) if p else np.zeros((n_samples, 0), complex)
     samples = np.stack([match_poles(nominal, row) for row in poles])
     return PoleSpread(p, static, digits, sampling, nominal, samples)
+
+
+# --- What the data determine: results over the box of data within their error estimates -------------
+
+
+def corners(data: AeroData, n_samples: int = 16, seed: int = 0) -> list:
+    """n_samples copies of data, each Markov parameter entry and -int Phi moved by + or - its own
+    error estimate (random signs: corners of the box of possible data, where a nearly linear map
+    takes its extremes; a fixed seed makes them reproducible).
+
+    A result that changes over these copies by more than its printed digits is not determined by
+    the data: on another machine (another BLAS kernel, other round-off) it may come out anywhere
+    in that range.  Data without entry errors (`markov_error`) use their relative precision.
+    """
+    if not isinstance(data, AeroData):
+        raise ValueError(f"data must be an AeroData; got {_v.show(data)}")
+    n_samples = _v.integer("n_samples", n_samples, minimum=1, maximum=10_000)
+    rng = np.random.default_rng(seed)
+    mk = data.markov_error if data.markov_error is not None else \
+        np.asarray(data.markov_precision)[:, None, None] * np.abs(data.markov)
+    st = None
+    if data.minus_int_phi is not None:
+        st = data.static_error if data.static_error is not None else \
+            (data.static_precision or data.precision) * np.abs(data.minus_int_phi)
+    out = []
+    for _ in range(n_samples):
+        changes = {"markov": data.markov + mk * rng.choice([-1.0, 1.0], data.markov.shape)}
+        if st is not None:
+            changes["minus_int_phi"] = data.minus_int_phi + st * rng.choice([-1.0, 1.0], st.shape)
+        out.append(data.replace(**changes))
+    return out
+
+
+def pole_cloud(data: AeroData, p: int, static: bool = False, n_samples: int = 400, seed: int = 0) -> PoleSpread:
+    """The poles of the model of degree p rebuilt from n_samples copies of the data with every entry
+    moved by + or - its own error estimate (`realization.sequence_error`): where the data leave
+    each pole.  `PoleSpread.relative_spread()` says how far; digits is None (no rounding)."""
+    if not isinstance(data, AeroData):
+        raise ValueError(f"data must be an AeroData; got {_v.show(data)}")
+    p = check_order(p)
+    static = _v.flag("static", static)
+    n_samples = _v.integer("n_samples", n_samples, minimum=1, maximum=MAX_SAMPLES)
+    _v.check_memory(8.0 * n_samples * (2 * p + 1) * data.m**2 * 8, f"pole_cloud with n_samples = {n_samples}",
+                    "use fewer samples (400 give the cloud's extent to a few percent)")
+    seq = markov_sequence(data, p, static)
+    err = sequence_error(data, p, static)
+    nominal = np.linalg.eigvals(partial_realization(seq, p)[0]) if p else np.zeros(0, complex)
+    nominal = nominal[np.lexsort((-nominal.imag, -nominal.real))]
+    rng = np.random.default_rng(seed)
+    seqs = seq + err * rng.choice([-1.0, 1.0], (n_samples, *seq.shape))
+    poles = np.linalg.eigvals(transition_matrix(seqs, p)) if p else np.zeros((n_samples, 0), complex)
+    samples = np.stack([match_poles(nominal, row) for row in poles])
+    return PoleSpread(p, static, None, "error corners", nominal, samples)
+
+
+def _error(error) -> float:
+    error = _v.number("error", error)
+    if error < 0:
+        raise ValueError(f"error must be a finite number >= 0; got {error!r}")
+    return error
+
+
+def _unit(error: float) -> float:
+    """The unit of the last digit the error leaves determined: the smallest power of ten >= 2 error."""
+    return 10.0 ** np.ceil(np.log10(2.0 * error))
+
+
+def _fixed(x: float, unit: float) -> str:
+    decimals = max(0, -int(np.round(np.log10(unit))))
+    v = np.round(x / unit) * unit
+    return f"{v + 0.0:.{decimals}f}"        # + 0.0: no "-0.0"
+
+
+def determined(x, error, undetermined: str = "undetermined") -> str:
+    """x printed to the digits its error determines: the last digit's unit is the smallest power of
+    ten at least twice the error, so x +- error stays within half a unit of it.  `undetermined`
+    (default "undetermined") if the error is as large as |x| or not finite.
+
+        determined(-0.2914, 0.05)  ->  '-0.3'         determined(3.2531, 0.004) -> '3.25'
+    """
+    x = _v.number("x", x)
+    error = _error(error)
+    if error == 0:
+        return f"{x:.6g}"
+    unit = _unit(error)
+    if abs(x) < unit:
+        return undetermined
+    return _fixed(x, unit)
+
+
+def determined_complex(z, error, undetermined: str = "undetermined") -> str:
+    """A complex number (a pole) to the digits its absolute error determines, both parts to the same
+    unit; an imaginary part smaller than the unit is dropped (the data do not say whether the pole
+    is real or one of a complex pair)."""
+    if isinstance(z, (bool, np.bool_)) or not isinstance(z, (int, float, complex, np.number)) \
+            or not np.isfinite(z):
+        raise ValueError(f"z must be a finite real or complex number; got {_v.show(z)}")
+    z = complex(z)
+    error = _error(error)
+    if error == 0:
+        return f"{z.real:.6g} {'+' if z.imag >= 0 else '-'} {abs(z.imag):.6g}j" if z.imag else f"{z.real:.6g}"
+    unit = _unit(error)
+    if abs(z) < unit:
+        return undetermined
+    re = _fixed(z.real, unit)
+    if abs(z.imag) < unit:
+        return re
+    return f"{re} {'+' if z.imag > 0 else '-'} {_fixed(abs(z.imag), unit)}j"

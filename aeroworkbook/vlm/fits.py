@@ -1,15 +1,41 @@
 """The fits behind the derivatives at t = 0+ (see `aeroworkbook.vlm.markov` for the method and its
-validation): least-squares Chebyshev series on windows 0 <= t <= T, differentiated at 0."""
+validation): least-squares Chebyshev series on windows 0 <= t <= T, differentiated at 0.
+
+Each fit is linear in the samples: the n-th derivative at 0 of the degree-D fit on [0, T] is
+W_n . y, with W = R pinv(V) (V the Chebyshev-Vandermonde matrix of the samples, R the derivatives
+of each Chebyshev polynomial at the window's start).  Two errors enter an estimate:
+
+* truncation: the fitted series is not the response; fits of other windows and degrees see other
+  truncations, so half the range of the fits estimates it;
+* round-off: the samples carry the round-off of the march (a few units in their last place, other
+  on another machine: another BLAS kernel sums in another order).  Moving each sample by one unit
+  of round-off, eps |y_i|, moves the derivative by at most eps sum_i |W_ni| |y_i| (`ROUNDOFF`):
+  the high derivatives at an end point are ill-conditioned, so this bound, not the arithmetic of
+  the fit, is what limits the high Markov parameters of a double-precision lattice.  On the
+  paper's wing at 20 x 30 it is 2e-2 of the largest entry of Phi^(5)(0+) (1e-3 for Phi^(3)).
+
+The error `derivatives_at_zero` reports is the sum of the two.  Measured against other machines
+(OPENBLAS_CORETYPE=Prescott, OPENBLAS_NUM_THREADS=2, NPY_DISABLE_CPU_FEATURES=X86_V3 on the
+10 x 15, 20 x 30 and 40 x 30 grids): every estimate moved by 3 to 10 times less than its round-off
+bound alone, and by 5 to 60 times less than the reported error.
+"""
 
 from __future__ import annotations
 
-import numpy as np
-from numpy.polynomial import Chebyshev
+import functools
 
-__all__ = ["WINDOWS", "derivatives_at_zero"]
+import numpy as np
+from numpy.polynomial import chebyshev
+
+from .threads import one_blas_thread
+
+__all__ = ["WINDOWS", "ROUNDOFF", "derivatives_at_zero", "roundoff_errors"]
 
 #: Fit windows T (in semichords of travel, t = V t* / b) and the degree rule D = 10 + 2 T, D + 2.
-WINDOWS = (2.0, 3.0, 4.0)
+WINDOWS = (3.0, 4.0, 5.0)
+
+#: The round-off assumed in each sample, relative to the sample: one unit in the last place.
+ROUNDOFF = float(np.finfo(float).eps)
 
 
 def _fits(windows, t):
@@ -19,13 +45,41 @@ def _fits(windows, t):
             yield T, min(D, n - 4)
 
 
-def derivatives_at_zero(t, y, n_derivs: int, windows=WINDOWS):
-    """Estimate d^n y / dt^n at t = 0+, n = 0 .. n_derivs - 1, from samples y(t).
+def _end_derivatives(D: int, n_derivs: int, T: float) -> np.ndarray:
+    """R (n_derivs, D + 1): d^k/dt^k of T_j(2 t / T - 1) at t = 0, from T_j^(k)(-1) in closed form,
+    (-1)^(j + k) prod_{i < k} (j^2 - i^2) / (2 i + 1)."""
+    j = np.arange(D + 1, dtype=float)
+    R = np.empty((n_derivs, D + 1))
+    value = np.ones(D + 1)
+    for k in range(n_derivs):
+        R[k] = (-1.0) ** (j + k) * value * (2.0 / T) ** k
+        value = value * (j**2 - k**2) / (2 * k + 1)
+    return R
 
-    t (L,) increasing, y (L, ...).  Returns (estimate, error), each (n_derivs, ...): the median
-    over the admissible fits and half their range.  ValueError if fewer than two fits have the
-    samples they need (a grid too coarse for the window) or if n_derivs is too large for them.
-    """
+
+@functools.lru_cache(maxsize=64)
+def _weights(t_bytes: bytes, T: float, D: int, n_derivs: int) -> np.ndarray:
+    """W (n_derivs, n): the derivatives at 0 of the degree-D least-squares fit on [0, T] are W @ y."""
+    t = np.frombuffer(t_bytes)
+    V = chebyshev.chebvander(2.0 * t / T - 1.0, D)
+    W = _end_derivatives(D, n_derivs, T) @ np.linalg.pinv(V)
+    W.setflags(write=False)
+    return W
+
+
+def _each_fit(t, flat, n_derivs: int, windows):
+    """Yield (estimate, round-off bound), each (n_derivs, cols), for every admissible fit."""
+    seen = set()
+    for T, D in _fits(windows, t):
+        if D < n_derivs + 2 or (T, D) in seen:
+            continue
+        seen.add((T, D))
+        sel = t <= T + 1e-12
+        W = _weights(np.ascontiguousarray(t[sel]).tobytes(), float(T), int(D), int(n_derivs))
+        yield W @ flat[sel], ROUNDOFF * (np.abs(W) @ np.abs(flat[sel]))
+
+
+def _check(t, y, n_derivs):
     from .. import validation as _v
 
     t = _v.real_array("t", t)
@@ -33,20 +87,13 @@ def derivatives_at_zero(t, y, n_derivs: int, windows=WINDOWS):
     n_derivs = _v.integer("n_derivs", n_derivs, minimum=1, maximum=40)
     if t.ndim != 1 or y.ndim < 1 or y.shape[0] != t.size:
         raise ValueError(f"t must be 1-D and y must have one row per sample; got {t.shape} and {y.shape}")
+    return t, y, n_derivs
+
+
+def _fit_all(t, y, n_derivs: int, windows):
     flat = y.reshape(t.size, -1)
-    estimates = []
-    seen = set()
-    for T, D in _fits(windows, t):
-        if D < n_derivs + 2 or (T, D) in seen:
-            continue
-        seen.add((T, D))
-        sel = t <= T + 1e-12
-        coefs = []
-        for col in flat.T:
-            series = Chebyshev.fit(t[sel], col[sel], D, domain=[0.0, T])
-            coefs.append([series(0.0)] + [series.deriv(k)(0.0) for k in range(1, n_derivs)])
-        estimates.append(np.array(coefs).T)                                 # (n_derivs, cols)
-    if len(estimates) < 2:
+    fits = list(_each_fit(t, flat, n_derivs, windows))
+    if len(fits) < 2:
         dt = t[1] - t[0] if t.size > 1 else float("nan")
         raise ValueError(
             f"the response holds too few samples near t = 0 to estimate {n_derivs} derivatives: "
@@ -54,8 +101,30 @@ def derivatives_at_zero(t, y, n_derivs: int, windows=WINDOWS):
             f"t = {max(windows):g} and at least {n_derivs + 6} samples in t <= {min(windows):g} "
             "(refine the lattice chordwise, or ask for fewer Markov parameters)"
         )
-    stack = np.stack(estimates)
+    return np.stack([f[0] for f in fits]), np.max([f[1] for f in fits], axis=0)
+
+
+@one_blas_thread
+def roundoff_errors(t, y, n_derivs: int, windows=WINDOWS) -> np.ndarray:
+    """The round-off part of the error of `derivatives_at_zero`, (n_derivs, ...): over the fits, the
+    largest eps sum_i |W_ni| |y_i|, how far the derivative moves when every sample moves by one unit
+    of round-off (see the module's text)."""
+    t, y, n_derivs = _check(t, y, n_derivs)
+    return _fit_all(t, y, n_derivs, windows)[1].reshape((n_derivs, *y.shape[1:]))
+
+
+@one_blas_thread
+def derivatives_at_zero(t, y, n_derivs: int, windows=WINDOWS):
+    """Estimate d^n y / dt^n at t = 0+, n = 0 .. n_derivs - 1, from samples y(t).
+
+    t (L,) increasing, y (L, ...).  Returns (estimate, error), each (n_derivs, ...): the median
+    over the admissible fits, and half their range (truncation) plus the round-off bound
+    (`roundoff_errors`).  ValueError if fewer than two fits have the samples they need (a grid too
+    coarse for the window) or if n_derivs is too large for them.
+    """
+    t, y, n_derivs = _check(t, y, n_derivs)
+    stack, roundoff = _fit_all(t, y, n_derivs, windows)
     est = np.median(stack, axis=0)
-    err = 0.5 * (stack.max(axis=0) - stack.min(axis=0))
+    err = 0.5 * (stack.max(axis=0) - stack.min(axis=0)) + roundoff
     shape = (n_derivs, *y.shape[1:])
     return est.reshape(shape), err.reshape(shape)

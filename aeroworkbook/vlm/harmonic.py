@@ -35,6 +35,7 @@ from ..aerodata import K_MAX
 from ..modes import check_modes
 from .lattice import Airfoil, check_lattice
 from .solver import Operators
+from .threads import one_blas_thread
 
 __all__ = ["harmonic", "DEFAULT_WAKE_LENGTH", "METHODS", "impulse_responses", "memory_kernel"]
 
@@ -261,6 +262,7 @@ def continuous_from_operators(ops: Operators, k) -> np.ndarray:
     return _ContinuousReference(ops)(k)
 
 
+@one_blas_thread
 def harmonic(lattice, modes, k, wake_length: float | None = None, ops: Operators | None = None,
              cache: bool = True, method: str = "continuous") -> np.ndarray:
     """A(k) of Eq. (21) by simple harmonic analysis on the lattice, (len(k), m, m).

@@ -8,6 +8,7 @@ from .. import validation as _v
 from ..modes import check_modes
 from .lattice import check_lattice
 from .solver import Operators
+from .threads import one_blas_thread
 
 __all__ = ["time_response", "indicial_response", "motion_response", "ring_history", "response_to_downwash"]
 
@@ -39,6 +40,7 @@ def response_to_downwash(ops: Operators, w_proj) -> np.ndarray:
     return f
 
 
+@one_blas_thread
 def time_response(lattice, modes, steps: int = 40, ops: Operators | None = None):
     """Phi°_ij at t = (l - 1/2) dt, l = 1 .. steps: the response to q_j = t^2 / 2, Eqs. (7) and (10).
 
@@ -81,6 +83,7 @@ def _operators(lattice, modes, steps: int, ops) -> Operators:
     return ops
 
 
+@one_blas_thread
 def indicial_response(lattice, modes, steps: int = 40, ops: Operators | None = None):
     """Forces after a unit step q_j = 1 at t = 0+, at t = (l - 1/2) dt: the indicial response.
 
@@ -95,6 +98,7 @@ def indicial_response(lattice, modes, steps: int = 40, ops: Operators | None = N
     return dt * np.arange(1, steps + 1) - dt / 2, response_to_downwash(ops, w_proj)
 
 
+@one_blas_thread
 def motion_response(lattice, modes, q, qdot, ops: Operators | None = None):
     """Forces for a prescribed motion: q[l - 1], qdot[l - 1] (each (steps, m)) at t = l dt.
 

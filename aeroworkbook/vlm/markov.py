@@ -5,21 +5,23 @@ parameter Phi^(n)(0+) is the (n + 3)-th derivative of the response Phi°(t) to q
 lattice gives Phi° at t = (l - 1/2) dt.  The paper estimates the derivatives "by ordinary numerical
 differentiation"; we fit and differentiate:
 
-* The sampled response is smooth (fits of different windows agree to 1e-7 in the low derivatives),
-  so the error is the truncation of the fitted series, which the high derivatives at an end point
-  amplify.  Finite differences of the first samples would amplify it most.
 * Each fit is a least-squares Chebyshev series of degree D on a window 0 <= t <= T (stable at any
-  degree).  We take windows T = 2, 3, 4 (semichords travelled) with D = 10 + 2T and D + 2: six
+  degree).  We take windows T = 3, 4, 5 (semichords travelled) with D = 10 + 2T and D + 2: six
   fits, each with at least D + 4 samples (on a coarse lattice D is lowered to fit the samples).
-  The estimate is the median of the fits, and half their range is the error estimate that
-  `aero_data` reports.
+  The estimate is the median of the fits.  Its error estimate, which `aero_data` reports, is half
+  the range of the fits (the truncation of the fitted series) plus the round-off bound of
+  `aeroworkbook.vlm.fits` (how far one unit of round-off in every sample moves the derivative):
+  the high derivatives at an end point amplify the round-off of the march, which differs from one
+  machine to another.  Of the windows and degree rules tried on the paper's wing (T from 2 to 6,
+  D from 6 + 2T to 12 + 2T, fixed D), these gave the smallest total for Phi^(0) .. Phi^(5) on 20 x 30
+  and 40 x 30, 2 to 3 times smaller than T = 2, 3, 4 (the round-off part 4 times smaller).
 * A Chebyshev fit on [0, T] converges as long as the response is analytic in an ellipse around
   that interval; the Maclaurin series itself need not converge over the window (the exact 2-D
-  coefficients c_n / n! shrink like 0.44^n: a radius near 2.3, smaller than T = 4).
+  coefficients c_n / n! shrink like 0.44^n: a radius near 2.3, smaller than T = 5).
 * Validation in 2-D against the exact series of C(k) (tests/test_vlm.py): the estimates carry the
   lattice's own O(dx) discretization error (about 1 % at nc = 40 through Phi^(3)(0+)), and the
-  fit error, which grows with the order (about 3 % for Phi^(5)), is tracked by the error estimate
-  to within a factor of 2.  `richardson` removes the O(dx) part by extrapolation in dt = dx.
+  fit error, which grows with the order, is tracked by the error estimate (tests/test_vlm.py
+  states the factor).  `richardson` removes the O(dx) part by extrapolation in dt = dx.
 """
 
 from __future__ import annotations
@@ -32,6 +34,7 @@ import numpy as np
 
 from ..aerodata import AeroData, coefficient_names, markov_support, relative_errors
 from .fits import WINDOWS, derivatives_at_zero
+from .threads import one_blas_thread
 
 __all__ = ["derivatives_at_zero", "richardson", "aero_data", "lattice_result", "LatticeResult", "WINDOWS"]
 
@@ -62,7 +65,7 @@ class LatticeResult:
         Phi°(t), the generalized forces due to q_j = t^2/2 (Eq. 7), at t.
     derivatives, errors : (3 + n_markov, m, m) arrays
         The estimates of Phi°, Phi°', Phi°'' and Phi^(n) at 0+ (Eq. 12) and their estimated
-        absolute errors (half the range of the fits, see `derivatives_at_zero`).
+        absolute errors (truncation and round-off, see `derivatives_at_zero`).
     relative_error : dict
         {'A2': ..., 'A1': ..., 'A0': ..., 'Phi^(0)(0+)': ...}: each error relative to the largest
         entry of its matrix.
@@ -132,6 +135,7 @@ class LatticeResult:
         return harmonic(self.lattice, self.modes, k, wake_length=wake_length)
 
 
+@one_blas_thread
 def lattice_result(lattice, modes, n_markov: int = 4, max_error: float = 0.1, windows=WINDOWS,
                    cache: bool = True) -> LatticeResult:
     """The lattice's data for the finite-state model: A2, A1, A0 and Phi^(n)(0+), n < n_markov, from
@@ -175,10 +179,10 @@ def lattice_result(lattice, modes, n_markov: int = 4, max_error: float = 0.1, wi
     # the march holds the trailing-edge history and the wake projections of every step
     _v.check_memory(8.0 * steps * lattice.ns * ((lattice.ns + 2 * len(modes)) + 2 * len(modes)),
                     f"aero_data with windows up to T = {max(windows):g} ({steps} time steps on {lattice!r})",
-                    "use windows of a few semichords (the default is (2, 3, 4))")
+                    "use windows of a few semichords (the default is (3, 4, 5))")
     _v.check_work(float(steps) ** 2 * (lattice.ns + 2 * len(modes)) * lattice.ns * len(modes),
                   f"a march of {steps} time steps for windows up to T = {max(windows):g}",
-                  "use windows of a few semichords (the default is (2, 3, 4))")
+                  "use windows of a few semichords (the default is (3, 4, 5))")
 
     def compute():
         ops = Operators(lattice, modes, rows=steps - 1)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .solver import Operators
+from .threads import one_blas_thread
 
 __all__ = ["steady", "steady_pressure"]
 
@@ -23,6 +24,7 @@ def steady_from_operators(ops: Operators) -> np.ndarray:
     return ops.YZx[p1] + ops.YZx[p0] - (ops.C_strip[p1] + ops.C_strip[p0]) @ g
 
 
+@one_blas_thread
 def steady(lattice, modes) -> np.ndarray:
     """Steady generalized-force matrix Q_st = A0 + int Phi dt of Eq. (26), from Eqs. (A6)-(A7).
 
@@ -32,6 +34,7 @@ def steady(lattice, modes) -> np.ndarray:
     return steady_from_operators(Operators(lattice, modes, rows=1))
 
 
+@one_blas_thread
 def steady_pressure(lattice, modes) -> np.ndarray:
     """Steady lifting pressure Delta C_p at the elements' leading edges for a unit q_j, (m, nc, ns).
 
