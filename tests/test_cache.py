@@ -75,7 +75,7 @@ def test_source_digest_changes_with_the_lattice_code(tmp_path):
     for name in cache.NUMERICAL_SOURCES:
         path = copy / "vlm" / name
         original = path.read_text()
-        path.write_text(original.replace("import numpy as np", "import numpy as np  # edited", 1))
+        path.write_text(original + "\n# edited\n")
         assert cache.source_digest.__wrapped__(str(copy / "vlm")) != cache.source_digest(), name
         path.write_text(original)
 

@@ -36,8 +36,12 @@ def test_table2_csv(reproduced):
     assert sum(float(r["re"]) > 0 for r in printed) == 1
     # The 3rd-order models agree with the printed Table 2 to within 2 %.
     assert max(float(r["relative_difference"]) for r in printed if r["p"] == "1") < 0.02
-    # From our lattice, 2c is unstable too.
-    assert {r["model"] for r in lattice if r["stable"] == "False"} == {"2c"}
+    # From our lattice, 2c is unstable too and 2a stable: both are determined by the data (over the
+    # corners of the box of the Markov parameters' error estimates, the rightmost pole of 2a stays
+    # below -0.67 and that of 2c above +0.11).  The stability of 2b and 2d is not (rounding.corners:
+    # stable on about 40 % of the corners), so it is not asserted.
+    stable = {r["model"]: r["stable"] for r in lattice}
+    assert stable["2a"] == "True" and stable["2c"] == "False"
 
 
 def test_table1_csv(reproduced):

@@ -21,9 +21,29 @@ def test_quick_start_is_two_commands_and_ci_runs_the_test_one():
     assert "bash workbook.sh test" in ci
 
 
+def test_ci_runs_the_notebooks_again_on_one_blas_thread():
+    ci = (ROOT / ".ci" / "run").read_text()
+    assert "bash workbook.sh variants threads-1 -- notebooks" in ci
+    script = (ROOT / "workbook.sh").read_text()
+    variants = script.split("    variants)", 1)[1].split("    execute)", 1)[0]
+    for setting in ("OPENBLAS_NUM_THREADS=1", "OPENBLAS_NUM_THREADS=2", "OPENBLAS_CORETYPE=Prescott",
+                    "NPY_DISABLE_CPU_FEATURES=X86_V3", "AEROWORKBOOK_CACHE=\"$cache\"", "mktemp -d"):
+        assert setting in variants, setting
+    # a machine that sets the kernel itself keeps it: the Prescott variant is skipped there
+    assert "OPENBLAS_CORETYPE:-}${OPENBLAS_L2_SIZE:-}" in variants
+
+
+def test_an_unknown_variant_is_refused_by_name():
+    import subprocess
+
+    r = subprocess.run(["bash", str(ROOT / "workbook.sh"), "variants", "threads-7"], capture_output=True, text=True,
+                       timeout=600)
+    assert r.returncode != 0 and "unknown variant 'threads-7'" in r.stderr
+
+
 def test_workbook_script_knows_its_commands():
     script = (ROOT / "workbook.sh").read_text()
-    for cmd in ("lab)", "app)", "test)", "execute)", "setup)"):
+    for cmd in ("lab)", "app)", "test)", "variants)", "execute)", "setup)"):
         assert cmd in script
     assert "00-start.ipynb" in script and "app/explorer.ipynb" in script
     assert (ROOT / "app" / "explorer.ipynb").exists()

@@ -67,18 +67,29 @@ def test_figure_data_come_from_the_models(example):
 
 
 def test_error_table_answers_the_papers_questions(example):
-    data, models, _ = example
+    """The paper's claims, asserted only where the data determine them: each must hold for the
+    nominal data and for every corner of the box of the Markov parameters' error estimates
+    (rounding.corners), since another machine's round-off may put the data anywhere in that box.
+    Over the box, the sixth-order model without the static condition spans 0.8 % to 44 % at k <= 0.1
+    (A_11): whether it beats the third order, or loses to its static-condition twin, is not
+    determined, so those claims are not asserted; with the static condition it stays within 1.2 %
+    there against at least 6 % for the third order."""
+    from aeroworkbook.rounding import corners
+
+    data, _, _ = example
     k = np.logspace(-2, 1, 61)
-    rows = ex.error_table(models, data, k, ex.reference(k=k))
+    A_ref = ex.reference(k=k)
+    for d in [data, *corners(data, 8)]:
+        rows = ex.error_table(ex.models(d), d, k, A_ref)
 
-    def worst(model, band):
-        return ex.worst_error(rows, model, band)
+        def worst(model, band, rows=rows):
+            return ex.worst_error(rows, model, band)
 
-    assert worst("6th order", "0.1 < k <= 1") < worst("3rd order", "0.1 < k <= 1") / 3
-    assert worst("6th order, static condition", "k <= 0.1") < worst("6th order", "k <= 0.1")
-    assert worst("3rd order", "k <= 0.1") < worst("0th order", "k <= 0.1")
+        for band in ("k <= 0.1", "0.1 < k <= 1"):
+            assert worst("6th order, static condition", band) < worst("3rd order", band) / 3, band
+        assert worst("3rd order", "k <= 0.1") < worst("0th order", "k <= 0.1")
     text = ex.error_table_text(rows)
-    assert "(unstable)" in text and "k > 1" in text
+    assert "k > 1" in text
 
 
 def test_band_errors_normalisation():

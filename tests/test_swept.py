@@ -99,7 +99,13 @@ def test_the_shipped_dlm_tables_are_for_todays_modes(grid):
     np.testing.assert_array_equal(table.k, swept.DLM_K)
     assert table.mode_names == ("bending", "torsion", "flap")
     assert np.abs(table.A[0].imag).max() == 0.0
-    np.testing.assert_allclose(table.provenance["modes_check"], swept.modes_signature(grid), rtol=0, atol=1e-12)
+    # Both signatures are rounded to 12 significant figures (modes_signature), so they may differ by one
+    # unit in the last stored figure (half a unit each side) of the largest value, plus the beam
+    # solve's own round-off (below 1e-13 for this 8-element beam); the package accepts 1e-9.
+    stored, today = np.array(table.provenance["modes_check"]), np.array(swept.modes_signature(grid))
+    last_figure = 10.0 ** (np.floor(np.log10(np.abs(stored).max())) - 11)
+    np.testing.assert_allclose(stored, today, rtol=0, atol=last_figure + 1e-13)
+    assert swept.MODES_TOLERANCE > 100 * last_figure
 
 
 def test_a_table_for_other_modes_is_refused(tmp_path, monkeypatch):
