@@ -240,8 +240,16 @@ class Conditioning:
         if self.method == "svd":
             what += f", method='svd' at N = {self.order}"
         verdict = "ill-conditioned" if self.ill_conditioned else "well conditioned"
-        return (f"{self.source}, {what}: cond(S0) = {self.cond_S0:.2g} (balanced per mode); with "
-                f"{self._precision_text()} the least certain pole may be off by {_percent(self.error)}: {verdict}")
+        if self.entry_errors:
+            # Estimated errors (a lattice's fits, a fitted series): their figures, cond(S0) and the pole
+            # error move with another machine's round-off by some 10-40 %, so only decades are printed.
+            cond = f"cond(S0) > {_decade(self.cond_S0)}"
+            off = _percent_bound(self.error)
+        else:
+            cond = f"cond(S0) = {self.cond_S0:.2g}"
+            off = _percent(self.error)
+        return (f"{self.source}, {what}: {cond} (balanced per mode); with {self._precision_text()} the least "
+                f"certain pole may be off by {off}: {verdict}")
 
     def _precision_text(self) -> str:
         prec = np.asarray(self.sequence_precision, dtype=float)
@@ -250,13 +258,29 @@ class Conditioning:
         names = [f"Phi^({n})" for n in range(prec.size)]
         if self.static:
             names = ["-int Phi"] + names[:-1]
-        lo, hi = int(np.argmin(prec)), int(np.argmax(prec))
-        each = ", each entry moved by its own error estimate," if self.entry_errors else ""
         which = f"{names[0]} {'and' if prec.size == 2 else '..'} {names[-1]}"
-        return (f"{which} of relative precision {prec[lo]:.1g} ({names[lo]}) to {prec[hi]:.1g} ({names[hi]})"
-                f"{each}")
+        if self.entry_errors:
+            return f"{which}, each entry moved by its own error estimate,"
+        lo, hi = int(np.argmin(prec)), int(np.argmax(prec))
+        return f"{which} of relative precision {prec[lo]:.1g} ({names[lo]}) to {prec[hi]:.1g} ({names[hi]})"
 
     _repr_pretty_ = lambda self, printer, cycle: printer.text(str(self))  # noqa: E731
+
+
+def _decade(x: float) -> str:
+    """The power of ten just below x, as 1e+05."""
+    return f"1e{int(np.floor(np.log10(x))):+03d}" if np.isfinite(x) and x > 0 else f"{x:.2g}"
+
+
+def _percent_bound(x: float) -> str:
+    """A pole error as the decade that bounds it ("less than 10 %"), for estimated errors."""
+    if not np.isfinite(x):
+        return "any amount (a perturbed S0 is singular)"
+    if x >= 1:
+        return "more than 100 % (the data do not determine it)"
+    if x <= 0:
+        return "nothing"
+    return f"less than {100 * 10.0 ** np.ceil(np.log10(x)):.2g} %"
 
 
 def _percent(x: float) -> str:
