@@ -18,6 +18,7 @@ dependencies:
   - nbclient==0.11.0
   - nbval==0.11.0
   - pytest==9.2.0
+  - pytest-xdist==3.8.0
   - hypothesis==6.170.15
   - ruff==0.17.7
   - voila==0.5.13
