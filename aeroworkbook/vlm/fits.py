@@ -7,17 +7,19 @@ of each Chebyshev polynomial at the window's start).  Two errors enter an estima
 
 * truncation: the fitted series is not the response; fits of other windows and degrees see other
   truncations, so half the range of the fits estimates it;
-* round-off: the samples carry the round-off of the march (a few units in their last place, other
-  on another machine: another BLAS kernel sums in another order).  Moving each sample by one unit
-  of round-off, eps |y_i|, moves the derivative by at most eps sum_i |W_ni| |y_i| (`ROUNDOFF`):
-  the high derivatives at an end point are ill-conditioned, so this bound, not the arithmetic of
-  the fit, is what limits the high Markov parameters of a double-precision lattice.  On the
-  paper's wing at 20 x 30 it is 2e-2 of the largest entry of Phi^(5)(0+) (1e-3 for Phi^(3)).
+* round-off: the samples carry the round-off of the march, other on another machine (another BLAS
+  kernel sums in another order).  Moving each sample by one unit of round-off, eps |y_i|, moves the
+  derivative by at most eps sum_i |W_ni| |y_i| (`ROUNDOFF`): the high derivatives at an end point
+  are ill-conditioned, so this, not the arithmetic of the fit, is what limits the high Markov
+  parameters of a double-precision lattice.  On the paper's wing at 20 x 30 it is 6e-3 of the
+  largest entry of Phi^(5)(0+) and 3e-4 for Phi^(3).
 
-The error `derivatives_at_zero` reports is the sum of the two.  Measured against other machines
-(OPENBLAS_CORETYPE=Prescott, OPENBLAS_NUM_THREADS=2, NPY_DISABLE_CPU_FEATURES=X86_V3 on the
-10 x 15, 20 x 30 and 40 x 30 grids): every estimate moved by 3 to 10 times less than its round-off
-bound alone, and by 5 to 60 times less than the reported error.
+The error `derivatives_at_zero` reports is the sum of the two.  Measured against another machine
+(OPENBLAS_CORETYPE=Prescott against the default kernel, on the 10 x 15, 20 x 30 and 40 x 30 grids of
+the paper's wing): the response moved by 2e-15 to 4e-15 of its largest value, about ten units of
+round-off, but smoothly in time, so that no estimate moved by more than 5 times its round-off bound
+alone and none by more than a quarter of the reported error (Phi^(5)(0+): 2e-3 of its largest entry
+at 20 x 30 against an error of 2e-2).  NPY_DISABLE_CPU_FEATURES=X86_V3 changed no bit.
 """
 
 from __future__ import annotations

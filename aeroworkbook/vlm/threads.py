@@ -2,9 +2,9 @@
 
 A multi-threaded BLAS splits a matrix product or a factorisation between its threads, and with it the
 order of the sums: the march's response then differs in its last bits between OPENBLAS_NUM_THREADS=1
-and 2 (measured: 2e-15 relative on the paper's 20 x 30 wing), and the fits at t = 0+ amplify such
-differences into the high Markov parameters (4e-4 of the largest entry of Phi^(5) there).  Run on one
-thread, the lattice, its fits and so its cache give the same bits for any thread count.  Another
+and 2 (measured: 2e-15 of its largest value on the paper's 20 x 30 wing), and the fits at t = 0+
+amplify such differences into the high Markov parameters.  Run on one thread, the lattice, its fits
+and so its cache give the same bits for any thread count (tests/test_machines.py).  Another
 machine (another CPU kernel, another BLAS) still differs by its own round-off: that is what the
 error estimates of `aeroworkbook.vlm.fits` cover.  The matrices are small (N <= a few thousand),
 so one thread costs little.
