@@ -13,6 +13,7 @@ built from it, so the gap between the two model curves reads as what it is: a di
 
 from __future__ import annotations
 
+import dataclasses
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -20,13 +21,15 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import example, paper, plotting, validation
+from . import example, paper, plotting, rounding, validation
+from . import realization as _realization
 from .aerodata import AeroData
 from .model import FiniteStateModel, build_model
 from .realization import check_order, max_order, required_markov
 
 __all__ = ["DataSource", "Reference", "SOURCES", "register", "source_data", "source_reference", "DEFAULT_SOURCE",
-           "ExplorerState", "explorer_state", "Frame", "explorer_frame", "ExplorerFigure", "draw_state", "explorer",
+           "ExplorerState", "explorer_state", "STABILITY", "Stability", "determine_stability", "Frame",
+           "explorer_frame", "ExplorerFigure", "draw_state", "explorer",
            "slider", "FLUTTER_SYSTEMS", "FlutterState", "flutter_state", "FlutterFigure", "draw_flutter_state",
            "flutter_structure", "flutter_explorer"]
 
@@ -66,6 +69,8 @@ SOURCES: dict[str, DataSource] = {}
 _data_cache: dict = {}
 _reference_cache: dict = {}
 _frame_cache: dict = {}
+_stability_cache: dict = {}
+_corner_cache: dict = {}
 
 
 def register(source: DataSource) -> DataSource:
@@ -76,6 +81,8 @@ def register(source: DataSource) -> DataSource:
     _data_cache.pop(source.name, None)
     _reference_cache.pop(source.name, None)
     _frame_cache.clear()
+    _stability_cache.clear()
+    _corner_cache.clear()
     return source
 
 
@@ -136,12 +143,100 @@ register(DataSource(
                                          with_data=True)))
 
 
+#: The explorer's three verdicts on a model's stability, decided over the data's error estimates.
+STABILITY = ("stable", "unstable", "undetermined")
+
+#: How many copies of the data (every entry moved by + or - its error estimate) make the pole cloud.
+CLOUD_SAMPLES = 400
+
+
+@dataclass(frozen=True)
+class Stability:
+    """What the data determine about a model's poles (`determine_stability`).
+
+    verdict: "stable" if every pole has Re < 0 for the nominal data and over the whole cloud,
+    "unstable" if some pole has Re > 0 for the nominal data and for every copy of the data, else
+    "undetermined"; poles: the nominal poles (the order of model.poles()); error (N,): how far each
+    pole moves over the cloud (absolute); per_pole: "yes" (Re < 0 all over its cloud), "NO" (Re > 0
+    all over it) or "undetermined"; cloud: the poles of every copy, flattened (empty where the cloud is
+    not computed, and the conditioning's pole errors decide); re_range (N, 2): the least and the largest
+    Re of each pole over its cloud.
+    """
+
+    verdict: str
+    poles: np.ndarray
+    error: np.ndarray
+    per_pole: tuple
+    cloud: np.ndarray
+    re_range: np.ndarray
+
+
+def _cloud_stability(data: AeroData, p: int, static: bool, poles: np.ndarray) -> Stability:
+    """The verdict over `rounding.pole_cloud`: the model rebuilt from copies of the data with every entry
+    moved by + or - its own error estimate."""
+    cloud = rounding.pole_cloud(data, p, static, n_samples=CLOUD_SAMPLES)
+    # the cloud's columns follow its nominal poles; the model's poles are the same to round-off
+    order = [int(np.argmin(np.abs(cloud.nominal - z))) for z in poles]
+    samples = cloud.samples[:, order]
+    error = np.max(np.abs(samples - poles), axis=0)
+    right = np.concatenate([poles.real[None, :], samples.real]) > 0
+    left = np.concatenate([poles.real[None, :], samples.real]) < 0
+    per_pole = tuple("yes" if left[:, n].all() else "NO" if right[:, n].all() else "undetermined"
+                     for n in range(poles.size))
+    verdict = "stable" if left.all() else "unstable" if right.any(axis=1).all() else "undetermined"
+    everywhere = np.concatenate([poles.real[None, :], samples.real])
+    return Stability(verdict, poles, error, per_pole, samples.ravel(),
+                     np.stack([everywhere.min(0), everywhere.max(0)], axis=1))
+
+
+def _conditioning_stability(model: FiniteStateModel) -> Stability:
+    """The verdict over the conditioning's pole errors (a disc of radius pole_error |pole| about each
+    pole), for a realization the cloud does not cover (method 'svd')."""
+    poles = model.poles()
+    cond = model.conditioning
+    rel = np.full(poles.size, np.inf) if cond is None or cond.pole_error.size != poles.size else cond.pole_error
+    error = rel * np.abs(poles)
+    per_pole = tuple("yes" if z.real + e < 0 else "NO" if z.real - e > 0 else "undetermined"
+                     for z, e in zip(poles, error))
+    verdict = ("stable" if all(v == "yes" for v in per_pole) else "unstable" if "NO" in per_pole
+               else "undetermined")
+    return Stability(verdict, poles, error, per_pole, np.zeros(0, complex),
+                     np.stack([poles.real - error, poles.real + error], axis=1))
+
+
+def determine_stability(source: str, p: int, static: bool, model: FiniteStateModel | None = None) -> Stability:
+    """Whether the data of `source` determine the model of degree p to be stable, unstable or neither
+    (kept in memory: the cloud is computed once per source, p and static condition)."""
+    data = source_data(source)
+    key = (source, int(p), bool(static), id(data))
+    if key not in _stability_cache:
+        model = model if model is not None else _build(data, p, static, SOURCES[source].method)[0]
+        poles = model.poles()
+        if poles.size == 0:
+            result = Stability("stable", poles, np.zeros(0), (), np.zeros(0, complex), np.zeros((0, 2)))
+        elif SOURCES[source].method == "hankel":
+            try:
+                result = _cloud_stability(data, p, static, poles)
+            except (ValueError, np.linalg.LinAlgError):
+                result = _conditioning_stability(model)
+        else:
+            result = _conditioning_stability(model)
+        _stability_cache[key] = result
+    return _stability_cache[key]
+
+
+def _pole_part(x: float, error: float) -> str:
+    return rounding.determined(x, error) if np.isfinite(error) else "undetermined"
+
+
 @dataclass
 class ExplorerState:
     """What the explorer shows for one setting of its controls.
 
     curves: (label, values) of the 0th-order curve, the model and, for a source drawn against another
     computation's reference, the same model from that reference's data (its label says so).
+    stability: "stable", "unstable" or "undetermined" (see `Stability`); cloud: the poles over the
+    data's error estimates, drawn on the pole map; pole_error: how far each pole moves in it.
     """
 
     source: str
@@ -156,10 +251,16 @@ class ExplorerState:
     reference: tuple | None = None                   # (label, k_ref, values)
     poles: np.ndarray = field(default_factory=lambda: np.zeros(0, complex))
     mismatch: str | None = None                       # label of the data-mismatch curve, if drawn
+    stability: str | None = None
+    cloud: np.ndarray = field(default_factory=lambda: np.zeros(0, complex))
+    pole_error: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    pole_stability: tuple = ()
+    pole_range: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
 
     @property
     def stable(self) -> bool | None:
-        return None if self.model is None else self.model.is_stable()
+        """True or False where the data determine it; None where they do not (or there is no model)."""
+        return {"stable": True, "unstable": False}.get(self.stability)
 
     @property
     def summary(self) -> str:
@@ -170,15 +271,36 @@ class ExplorerState:
             head = "The 0th-order (nonmemory) model has no augmented states and no poles."
         else:
             order = self.model.name.split(",")[0].replace(" order", "-order")
-            verdict = "stable" if self.stable else "UNSTABLE: a pole lies in the right half plane"
-            head = (f"The {order} model{' with the static condition' if self.static else ''} "
-                    f"(N = {self.model.order} augmented states) is {verdict}.")
+            what = (f"The {order} model{' with the static condition' if self.static else ''} "
+                    f"(N = {self.model.order} augmented states)")
+            if self.stability == "stable":
+                head = f"{what} is stable: every pole stays in the left half plane over the data's error estimates."
+            elif self.stability == "unstable":
+                head = (f"{what} is UNSTABLE: a pole stays in the right half plane over the data's "
+                        "error estimates.")
+            else:
+                head = (f"{what}: stability not determined by the data. Over the data's error estimates a pole's "
+                        "cloud reaches across the imaginary axis, so on another machine (other round-off) this "
+                        "model may come out stable or unstable.")
         return f"{head} {self.message}".strip()
 
     def pole_table(self) -> list:
-        """Rows (number, real part, imaginary part, stable) of the poles, as text."""
-        return [(i + 1, f"{z.real:.4f}", f"{z.imag:.4f}", "yes" if z.real < 0 else "NO")
-                for i, z in enumerate(self.poles)]
+        """Rows (number, real part, imaginary part, stable) of the poles, as text: each part to the digits
+        its cloud determines, else "undetermined" (with the range of Re over the cloud; Im "0" for a pole real
+        all over its cloud); stable "yes", "NO" or "undetermined" over its cloud."""
+        rows = []
+        for n, z in enumerate(self.poles):
+            err = self.pole_error[n] if n < len(self.pole_error) else np.inf
+            re = _pole_part(z.real, err)
+            if re == "undetermined" and n < len(self.pole_range) and np.all(np.isfinite(self.pole_range[n])):
+                lo, hi = self.pole_range[n]
+                re = f"undetermined ({lo:.1g} to {hi:.1g})"
+            cloud = self.cloud.reshape(-1, self.poles.size)[:, n] if self.cloud.size else None
+            real_all_over = z.imag == 0 and cloud is not None and np.all(cloud.imag == 0)
+            im = "0" if real_all_over else _pole_part(z.imag, err)
+            st = self.pole_stability[n] if n < len(self.pole_stability) else ("yes" if z.real < 0 else "NO")
+            rows.append((n + 1, re, im, st))
+        return rows
 
     def poles_html(self) -> str:
         """The table of poles as HTML (a sentence instead where no model is available)."""
@@ -189,7 +311,9 @@ class ExplorerState:
                 f"<th {cell}>Im λ [V/b]</th><th {cell}>stable</th></tr></thead><tbody>")
         body = "".join(f"<tr><td {cell}>{n}</td><td {cell}>{re}</td><td {cell}>{im}</td><td {cell}>{st}</td></tr>"
                        for n, re, im, st in self.pole_table())
-        return head + body + "</tbody></table>"
+        note = ("<p class='aw-note'><i>Each pole to the digits its cloud (the data's error estimates) "
+                "determines.</i></p>") if self.poles.size else ""
+        return head + body + "</tbody></table>" + note
 
     def pole_table_html(self) -> str:
         """The summary sentence and the table of poles."""
@@ -198,10 +322,21 @@ class ExplorerState:
         return f"<p>{self.summary}</p>" + self.poles_html()
 
 
+_build_cache: dict = {}
+
+
 def _build(data: AeroData, p: int, static: bool, method: str = "hankel"):
-    """The model, and whether it is ill-conditioned for the data's precision (`model.conditioning`)."""
-    model = build_model(data, p, static, method=method)
-    return model, bool(model.conditioning is not None and model.conditioning.ill_conditioned)
+    """The model, and whether it is ill-conditioned for the data's precision (`model.conditioning`); kept in
+    memory.  The explorer says in its own words what the conditioning leaves of each model (its verdict, the
+    cloud of poles, the ranges of its errors), so its builds mark the data set reported
+    (`realization.conditioning(..., report_it=True)`) rather than raise IllConditionedWarning as well."""
+    key = (id(data), int(p), bool(static), method)
+    if key not in _build_cache:
+        if method == "hankel" and p > 0:
+            _realization.conditioning(data, p, static, report_it=True)
+        model = build_model(data, p, static, method=method)
+        _build_cache[key] = (data, model, bool(model.conditioning is not None and model.conditioning.ill_conditioned))
+    return _build_cache[key][1:]
 
 
 def _available(data: AeroData, p: int, static: bool) -> bool:
@@ -212,6 +347,41 @@ def _available(data: AeroData, p: int, static: bool) -> bool:
 
 def _percent(x: float) -> str:
     return f"{x:.0%}" if x >= 0.1 else f"{x:.1%}" if x >= 0.001 else "< 0.1 %"
+
+
+#: How many corners of the data's error box (`rounding.corners`) give the range of the band errors.
+CORNERS = 16
+
+
+def _corner_responses(data: AeroData, p: int, static: bool, model: FiniteStateModel, k,
+                      method: str = "hankel") -> np.ndarray:
+    """A(k) (n, len(k), m, m) of the model rebuilt from each corner of the data's error box (kept in memory;
+    empty for p = 0, whose A2, A1, A0 the corners do not move, or where the method is not the paper's)."""
+    key = (id(data), int(p), bool(static), method, len(k))
+    if key not in _corner_cache:
+        out = []
+        if method == "hankel" and p > 0:
+            for corner in rounding.corners(data, CORNERS):
+                try:
+                    F, G, H, _ = _realization.partial_realization(_realization.markov_sequence(corner, p, static), p)
+                except (ValueError, np.linalg.LinAlgError):
+                    continue
+                if static:
+                    H = _realization.static_condition(F, G, H)
+                moved = dataclasses.replace(model, F=F, G=G, H=H, conditioning=None)
+                out.append(moved.frequency_response(k))
+        _corner_cache[key] = (data, np.array(out).reshape(len(out), len(k), data.m, data.m))
+    return _corner_cache[key][1]
+
+
+def _band_text(nominal: dict, corners: list) -> str:
+    """Each band's error, or its range over the corners where the data leave it open."""
+    parts = []
+    for band, e in nominal.items():
+        values = [e] + [c[band] for c in corners]
+        lo, hi = _percent(min(values)), _percent(max(values))
+        parts.append(f"{lo if lo == hi else f'{lo} to {hi}'} at {band}")
+    return ", ".join(parts)
 
 
 def explorer_state(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, element=(0, 0),
@@ -251,15 +421,22 @@ def explorer_state(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = Fals
             notes.append(f"The realization fails: {str(exc).rstrip('.')}.")
     if model is not None:
         state.model, state.poles = model, model.poles()
+        verdict = determine_stability(source, p, static, model)
+        state.stability, state.cloud = verdict.verdict, verdict.cloud
+        state.pole_error, state.pole_stability, state.pole_range = verdict.error, verdict.per_pole, verdict.re_range
         if p > 0:
             state.curves.append((model.name, model.frequency_response(k)[:, i, j]))
-        if ill:
-            notes.append(f"cond(S0) = {model.cond_S0:.2g}, so the poles are sensitive to the data (notebook 03).")
+        if ill and state.stability != "undetermined":
+            notes.append("Its poles are sensitive to the data (an ill-conditioned Hankel matrix, notebook 03): "
+                         "the cloud on the pole map shows where the data's error estimates leave them.")
         if ref.data is None:
             A_ref = model.frequency_response(ref.k)[:, i, j]
             err = example.band_errors(A_ref, ref.A[:, i, j], ref.k)
-            notes.append("Against its reference this model is off by " + ", ".join(
-                f"{_percent(e)} at {band}" for band, e in err.items()) + ".")
+            corners = [example.band_errors(A[:, i, j], ref.A[:, i, j], ref.k)
+                       for A in _corner_responses(data, p, static, model, ref.k, spec.method)]
+            ranges = any(_percent(e) != _percent(c[band]) for c in corners for band, e in err.items())
+            notes.append("Against its reference this model is off by " + _band_text(err, corners)
+                         + (" (ranges: over the data's error estimates)" if ranges else "") + ".")
     if ref.data is not None:
         # The same model from the reference's own data: the gap to it is data, not model error.
         both = state.model is not None and _available(ref.data, p, static)
@@ -268,11 +445,18 @@ def explorer_state(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = Fals
         state.mismatch = f"{'same model' if q else '0th order'}, from the reference's data"
         state.curves.append((state.mismatch, twin.frequency_response(k)[:, i, j]))
         ours = state.model if both else build_model(data, 0)
-        gap = example.band_errors(ours.frequency_response(ref.k)[:, i, j], twin.frequency_response(ref.k)[:, i, j],
-                                    ref.k)
+        band = example.BANDS[0][0]
+        gaps = [example.band_errors(ours.frequency_response(ref.k)[:, i, j], twin.frequency_response(ref.k)[:, i, j],
+                                    ref.k)[band]]
+        # over the corners of both data sets' error boxes (paired), where the data leave the gap open
+        mine = _corner_responses(data, q, s, ours, ref.k, spec.method)
+        theirs = _corner_responses(ref.data, q, s, twin, ref.k)
+        gaps += [example.band_errors(a[:, i, j], b[:, i, j], ref.k)[band] for a, b in zip(mine, theirs)]
+        lo, hi = _percent(min(gaps)), _percent(max(gaps))
         notes.append(f"The reference comes from another computation than {spec.phrase}: the gap between the "
                      f"{'0th-order' if q == 0 else 'two model'} curves is a difference in the data "
-                     f"(up to {_percent(gap[example.BANDS[0][0]])} at {example.BANDS[0][0]} in this element), "
+                     f"(its largest at {band} in this element: "
+                     f"{hi if lo == hi else f'{lo} to {hi} over the data' + chr(39) + 's error estimates'}), "
                      "not model error.")
     state.message = " ".join(notes)
     return state
@@ -363,15 +547,22 @@ class ExplorerFigure:
         ax.axvspan(0, 1e6, color="#c0392b", alpha=0.08, lw=0, label="right half plane (unstable)")
         ax.axvline(0, color="0.3", lw=0.8)
         dyn = dict(animated=animated)
+        # The poles over the data's error estimates (`rounding.pole_cloud`): small light dots under the poles.
+        (self.cloud,) = ax.plot([], [], ".", ms=2.5, color="C2", alpha=0.4, mew=0, zorder=1,
+                                label="poles over the data's errors", **dyn)
         (self.poles,) = ax.plot([], [], "x", ms=8, mew=1.6, color="C0", label="poles of the model", zorder=3, **dyn)
         (self.rings,) = ax.plot([], [], "o", mfc="none", mec="#c0392b", ms=16, mew=1.2, zorder=2,
-                                label="unstable pole", **dyn)
+                                label="pole with Re λ ≥ 0", **dyn)
         self.empty = ax.text(0.5, 0.5, "", ha="center", va="center", transform=ax.transAxes, **dyn)
         plotting.label_pole_axes(ax)
         # The legend above the axes, under the title: the poles move with p, and no corner stays free.
         ax.set_title("poles $\\lambda$ of the model (eigenvalues of $F$)", pad=36)
         self.pole_legend = ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.02), ncol=2, fontsize=8,
                                      borderaxespad=0.0, columnspacing=1.2, handlelength=1.6)
+        for handle, text in zip(self.pole_legend.legend_handles, self.pole_legend.get_texts()):
+            if text.get_text() == self.cloud.get_label():       # the cloud's dots, legible in the legend
+                handle.set_markersize(6)
+                handle.set_alpha(0.8)
         styles = {"0th order": ("C5", ":", False), "model": ("C0", "-", animated), "mismatch": ("0.55", "--", animated)}
         self.lines = {}
         for slot, (color, ls, anim) in styles.items():
@@ -382,7 +573,7 @@ class ExplorerFigure:
         self.ax_phase.set_ylabel("phase [deg]")
         self.ax_phase.set_xlabel("reduced frequency $k = \\omega b / V$")
         self.ax_amp.tick_params(labelbottom=False)
-        self.dynamic = [self.poles, self.rings, self.empty, *self.lines["model"], *self.lines["mismatch"]]
+        self.dynamic = [self.cloud, self.poles, self.rings, self.empty, *self.lines["model"], *self.lines["mismatch"]]
 
     def update(self, state: ExplorerState) -> bool:
         """Move the artists to `state`; True if the axes changed too (a full redraw is due)."""
@@ -390,6 +581,7 @@ class ExplorerFigure:
         if full:
             self._set_frame(state)
         lam = state.poles
+        self.cloud.set_data(state.cloud.real, state.cloud.imag)
         self.poles.set_data(lam.real, lam.imag)
         bad = lam[lam.real >= 0]
         self.rings.set_data(bad.real, bad.imag)
@@ -551,8 +743,26 @@ PANEL_PX = (420, 390)
 
 
 @lru_cache(maxsize=1)
+def _ipympl():
+    """ipympl's backend module, imported without making it pyplot's backend: importing ipympl does that,
+    and a figure drawn with pyplot after the explorer must stay a picture (the inline backend)."""
+    import sys
+
+    import matplotlib
+
+    if "ipympl.backend_nbagg" in sys.modules:
+        return sys.modules["ipympl.backend_nbagg"]
+    use, matplotlib.use = matplotlib.use, lambda *args, **kwargs: None    # ipympl/__init__ calls it
+    try:
+        from ipympl import backend_nbagg
+    finally:
+        matplotlib.use = use
+    return backend_nbagg
+
+
+@lru_cache(maxsize=1)
 def _live_canvas_class():
-    from ipympl.backend_nbagg import Canvas
+    Canvas = _ipympl().Canvas
 
     class LiveCanvas(Canvas):
         """ipympl's canvas widget, sending every frame whole.
@@ -586,8 +796,9 @@ def _live_canvas_class():
 
 def _live_figure(width_px: int, height_px: int):
     """A matplotlib Figure on its own ipympl canvas widget (pyplot and the inline backend untouched)."""
-    from ipympl.backend_nbagg import FigureManager
     from matplotlib.figure import Figure
+
+    FigureManager = _ipympl().FigureManager
 
     fig = Figure(figsize=(width_px / 100, height_px / 100), dpi=100)
     canvas = _live_canvas_class()(fig)

@@ -18,9 +18,71 @@ def test_static_condition_at_p1_destabilises():
     a = W.explorer_state("printed Table 1", p=1, static=False)
     b = W.explorer_state("printed Table 1", p=1, static=True)
     assert a.stable is True and b.stable is False
+    assert a.stability == "stable" and b.stability == "unstable"
     assert np.sum(b.poles.real > 0) == 1
-    assert "NO" in [row[3] for row in b.pole_table()]
+    assert [row[3] for row in b.pole_table()].count("NO") == 1
     assert "UNSTABLE" in b.pole_table_html()
+
+
+def _verdict_from_cloud(state):
+    """The rule, recomputed from the cloud the state carries: stable if every pole has Re < 0 over it,
+    unstable if every copy of the data has a pole with Re > 0, else undetermined."""
+    n = state.poles.size
+    samples = state.cloud.reshape(-1, n).real
+    if np.all(samples < 0) and np.all(state.poles.real < 0):
+        return "stable"
+    if np.all(samples.max(axis=1) > 0) and state.poles.real.max() > 0:
+        return "unstable"
+    return "undetermined"
+
+
+@pytest.mark.parametrize("source", list(W.SOURCES))
+def test_stability_is_said_only_where_the_data_determine_it(source):
+    """The verdict holds over the cloud of poles (every Markov entry moved by + or - its error estimate).
+    What the cloud says is set by margins far above round-off: a p = 1 cloud stays at least 0.1 V/b
+    from the imaginary axis on every source, and the p >= 2 clouds reach across it by more than 0.3 V/b
+    (measured under two BLAS kernels), so the verdicts below hold on any machine."""
+    for p in range(1, 4):
+        for static in (False, True):
+            s = W.explorer_state(source, p, static)
+            if s.model is None:
+                continue
+            assert s.stability == _verdict_from_cloud(s), (p, static)
+            assert s.cloud.size == W.CLOUD_SAMPLES * s.poles.size
+            expected = ("unstable" if static else "stable") if p == 1 else "undetermined"
+            assert s.stability == expected, (p, static)
+            if expected == "undetermined":
+                assert s.stable is None and "stability not determined by the data" in s.summary
+                # the conditioning's own pole errors (16 corners) agree: some pole may lie on either side
+                z, e = s.model.poles(), s.model.conditioning.pole_error
+                assert np.any(np.abs(z.real) <= e * np.abs(z)), (p, static)
+                assert "undetermined" in [row[3] for row in s.pole_table()]
+
+
+def test_the_cloud_is_computed_once_per_setting():
+    a = W.explorer_state(W.DEFAULT_SOURCE, 3, False, (0, 0))
+    b = W.explorer_state(W.DEFAULT_SOURCE, 3, False, (1, 2))
+    assert a.cloud is b.cloud
+    assert W.determine_stability(W.DEFAULT_SOURCE, 3, False) is W.determine_stability(W.DEFAULT_SOURCE, 3, False)
+
+
+def test_poles_are_printed_to_the_digits_their_cloud_determines():
+    s = W.explorer_state(W.DEFAULT_SOURCE, 1, False)
+    for (_, real, _, stable), z, err in zip(s.pole_table(), s.poles, s.pole_error):
+        assert real == aw.rounding.determined(z.real, err) and stable == "yes"
+    wild = W.explorer_state(W.DEFAULT_SOURCE, 3, False).pole_table()
+    assert any(row[1].startswith("undetermined (") for row in wild)
+
+
+def test_the_cloud_is_drawn_on_the_pole_map():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    s = W.explorer_state(W.DEFAULT_SOURCE, 3, True)
+    fig = W.draw_state(s)
+    label = "poles over the data's errors"
+    panels_cloud = [line for ax in fig.axes for line in ax.get_lines() if line.get_label() == label]
+    assert len(panels_cloud) == 1 and len(panels_cloud[0].get_xdata()) == s.cloud.size
 
 
 def test_impossible_combination_is_explained_not_raised():
@@ -33,7 +95,7 @@ def test_impossible_combination_is_explained_not_raised():
 
 def test_lattice_source_drawn_against_its_own_reference():
     s = W.explorer_state(W.DEFAULT_SOURCE, p=2, static=True, element=(0, 1))
-    assert s.stable
+    assert s.model is not None
     assert [c[0] for c in s.curves] == ["0th order", "6th order, static condition"]
     label, k_ref, ref = s.reference
     assert label == "vortex method (20 x 30)" and ref.shape == k_ref.shape
@@ -68,7 +130,11 @@ def test_printed_table1_mismatch_is_drawn_and_labelled():
     k_ref = s.reference[1]
     gap = aw.example.band_errors(s.model.frequency_response(k_ref)[:, 1, 1],
                                    lattice.frequency_response(k_ref)[:, 1, 1], k_ref)["k <= 0.1"]
-    assert f"a difference in the data (up to {gap:.0%} at k <= 0.1" in s.message and "not model error" in s.message
+    said = re.search(r"a difference in the data \(its largest at k <= 0\.1 in this element: (\d+)%(?: to (\d+)%)?",
+                     s.message)
+    assert said and "not model error" in s.message, s.message
+    lo, hi = int(said[1]), int(said[2] or said[1])              # the range over the data's error estimates
+    assert lo - 0.5 <= 100 * gap <= hi + 0.5
     # where Table 1 cannot give the model, the 0th-order curves are compared instead
     s3 = W.explorer_state("printed Table 1", p=3)
     assert s3.mismatch.startswith("0th order") and "0th-order curves" in s3.message
@@ -89,25 +155,50 @@ def test_default_is_a_source_with_its_own_reference():
 
 
 def test_what_to_try_is_true_on_every_grid():
-    """Each sentence of notebook 08's "What to try", checked on every source it speaks of."""
+    """Each claim of notebook 08's "What to try", checked on every source it speaks of.  Only verdicts the
+    data determine are claimed (see test_stability_is_said_only_where_the_data_determine_it for the margins)."""
     nb = json.loads((ROOT / "notebooks" / "08-explorer.ipynb").read_text())
-    text = "".join(nb["cells"][0]["source"])
+    text = " ".join("".join(nb["cells"][0]["source"]).split())
     held = {name: W.source_data(name).n_markov for name in W.SOURCES}
     assert held == {"printed Table 1": 4, "our lattice, 10 x 15": 4, "our lattice, 20 x 30 (default)": 6,
                     "our lattice, 40 x 30": 6}
     assert "The printed Table 1 and our lattice on the coarse 10 × 15 grid hold four Markov parameters" in text
     assert "On the 20 × 30 and 40 × 30 grids our lattice holds six" in text
-    # "Static condition at p = 1 ... a pole crosses; p = 2 stable again; our lattice's data do the same on every grid"
+    # "Static condition at p = 1 ... determined unstable; without it determined stable; ... on every grid"
+    assert "the data determine that this model is unstable" in text and "determined stable" in text
     assert "Our lattice's data do the same on every grid" in text
     for name in W.SOURCES:
-        assert W.explorer_state(name, 1, False).stable and not W.explorer_state(name, 1, True).stable, name
-        assert W.explorer_state(name, 2, True).stable, name
+        assert W.explorer_state(name, 1, False).stability == "stable", name
+        assert W.explorer_state(name, 1, True).stability == "unstable", name
         assert W.explorer_state(name, 3).model is None or held[name] >= 6
-    # "At p = 3 without the static condition, compare the 20 x 30 and 40 x 30 grids: on one, a fast pole ..."
-    assert "compare the 20 × 30 and 40 × 30 grids: on one, a fast pole lands" in text
-    unstable = [not W.explorer_state(name, 3).stable for name in ("our lattice, 20 x 30 (default)",
-                                                                   "our lattice, 40 x 30")]
-    assert sum(unstable) == 1
+    # "p = 2: Table 2d is stable; from the printed Table 1 ... not determined; so on every grid, with and without"
+    assert aw.paper.table2()["2d"].is_stable()
+    assert "So it does on every grid of our lattice, with the static condition and without" in text
+    for name in W.SOURCES:
+        for static in (False, True):
+            assert W.explorer_state(name, 2, static).stability == "undetermined", (name, static)
+    # "At p = 3, with the static condition or without, compare 20 x 30 and 40 x 30: on both not determined"
+    assert "compare the 20 × 30 and 40 × 30 grids: on both the stability is not determined by the data" in text
+    for name in ("our lattice, 20 x 30 (default)", "our lattice, 40 x 30"):
+        for static in (False, True):
+            assert W.explorer_state(name, 3, static).stability == "undetermined", (name, static)
+    # the summary's claims
+    summary = " ".join("".join(next(c for c in nb["cells"] if "## Summary" in "".join(c["source"]))["source"]).split())
+    assert "above it every model from our lattice follows its vortex method to within 1 %" in summary
+    for name in LATTICE:                   # every element, the nominal model and each corner of the data's errors
+        ref, data = W.source_reference(name), W.source_data(name)
+        for p in range(0, 4):
+            for static in (False, True):
+                s = W.explorer_state(name, p, static)
+                if s.model is None:
+                    continue
+                for A in [s.model.frequency_response(ref.k), *W._corner_responses(data, p, static, s.model, ref.k)]:
+                    for i in range(data.m):
+                        for j in range(data.m):
+                            # measured at most 0.7 % (the 0th-order model, which no Markov parameter moves)
+                            assert aw.example.band_errors(A[:, i, j], ref.A[:, i, j], ref.k)["k > 1"] < 0.01
+    assert "From $p = 2$ on, the data do not determine the stability" in summary
+    assert "on every grid and for the printed Table 1" in summary
 
 
 def two_mode_source():
