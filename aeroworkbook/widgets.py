@@ -143,65 +143,8 @@ register(DataSource(
                                          with_data=True)))
 
 
-#: The explorer's three verdicts on a model's stability, decided over the data's error estimates.
-STABILITY = ("stable", "unstable", "undetermined")
-
-#: How many copies of the data (every entry moved by + or - its error estimate) make the pole cloud.
-CLOUD_SAMPLES = 400
-
-
-@dataclass(frozen=True)
-class Stability:
-    """What the data determine about a model's poles (`determine_stability`).
-
-    verdict: "stable" if every pole has Re < 0 for the nominal data and over the whole cloud,
-    "unstable" if some pole has Re > 0 for the nominal data and for every copy of the data, else
-    "undetermined"; poles: the nominal poles (the order of model.poles()); error (N,): how far each
-    pole moves over the cloud (absolute); per_pole: "yes" (Re < 0 all over its cloud), "NO" (Re > 0
-    all over it) or "undetermined"; cloud: the poles of every copy, flattened (empty where the cloud is
-    not computed, and the conditioning's pole errors decide); re_range (N, 2): the least and the largest
-    Re of each pole over its cloud.
-    """
-
-    verdict: str
-    poles: np.ndarray
-    error: np.ndarray
-    per_pole: tuple
-    cloud: np.ndarray
-    re_range: np.ndarray
-
-
-def _cloud_stability(data: AeroData, p: int, static: bool, poles: np.ndarray) -> Stability:
-    """The verdict over `rounding.pole_cloud`: the model rebuilt from copies of the data with every entry
-    moved by + or - its own error estimate."""
-    cloud = rounding.pole_cloud(data, p, static, n_samples=CLOUD_SAMPLES)
-    # the cloud's columns follow its nominal poles; the model's poles are the same to round-off
-    order = [int(np.argmin(np.abs(cloud.nominal - z))) for z in poles]
-    samples = cloud.samples[:, order]
-    error = np.max(np.abs(samples - poles), axis=0)
-    right = np.concatenate([poles.real[None, :], samples.real]) > 0
-    left = np.concatenate([poles.real[None, :], samples.real]) < 0
-    per_pole = tuple("yes" if left[:, n].all() else "NO" if right[:, n].all() else "undetermined"
-                     for n in range(poles.size))
-    verdict = "stable" if left.all() else "unstable" if right.any(axis=1).all() else "undetermined"
-    everywhere = np.concatenate([poles.real[None, :], samples.real])
-    return Stability(verdict, poles, error, per_pole, samples.ravel(),
-                     np.stack([everywhere.min(0), everywhere.max(0)], axis=1))
-
-
-def _conditioning_stability(model: FiniteStateModel) -> Stability:
-    """The verdict over the conditioning's pole errors (a disc of radius pole_error |pole| about each
-    pole), for a realization the cloud does not cover (method 'svd')."""
-    poles = model.poles()
-    cond = model.conditioning
-    rel = np.full(poles.size, np.inf) if cond is None or cond.pole_error.size != poles.size else cond.pole_error
-    error = rel * np.abs(poles)
-    per_pole = tuple("yes" if z.real + e < 0 else "NO" if z.real - e > 0 else "undetermined"
-                     for z, e in zip(poles, error))
-    verdict = ("stable" if all(v == "yes" for v in per_pole) else "unstable" if "NO" in per_pole
-               else "undetermined")
-    return Stability(verdict, poles, error, per_pole, np.zeros(0, complex),
-                     np.stack([poles.real - error, poles.real + error], axis=1))
+#: The verdicts and the cloud's size come from the numerics (`aeroworkbook.rounding.stability`).
+STABILITY, CLOUD_SAMPLES, Stability = rounding.STABILITY, rounding.CLOUD_SAMPLES, rounding.Stability
 
 
 def determine_stability(source: str, p: int, static: bool, model: FiniteStateModel | None = None) -> Stability:
@@ -211,17 +154,7 @@ def determine_stability(source: str, p: int, static: bool, model: FiniteStateMod
     key = (source, int(p), bool(static), id(data))
     if key not in _stability_cache:
         model = model if model is not None else _build(data, p, static, SOURCES[source].method)[0]
-        poles = model.poles()
-        if poles.size == 0:
-            result = Stability("stable", poles, np.zeros(0), (), np.zeros(0, complex), np.zeros((0, 2)))
-        elif SOURCES[source].method == "hankel":
-            try:
-                result = _cloud_stability(data, p, static, poles)
-            except (ValueError, np.linalg.LinAlgError):
-                result = _conditioning_stability(model)
-        else:
-            result = _conditioning_stability(model)
-        _stability_cache[key] = result
+        _stability_cache[key] = rounding.stability(data, p, static, model=model, method=SOURCES[source].method)
     return _stability_cache[key]
 
 
