@@ -207,9 +207,9 @@ class Conditioning:
     cond_S0: 2-norm condition number of S0 balanced per mode (so independent of the modes' units);
     sequence_precision (2p,): the relative precision of each block the model is built from, in the
     order of `markov_sequence` (see `sequence_precision`), and precision the largest of them;
-    pole_error (N,): estimated relative error of each pole, the largest |change| / |pole| over
-    `SAMPLES` copies of the data with every entry moved by + or - how far it may be off (the
-    corners of the box of possible data, as in `rounding.pole_spread`): its own error estimate
+    pole_error (N,): estimated relative error of each pole, in the order of model.poles(): the largest
+    |change| / |pole| over `SAMPLES` copies of the data with every entry moved by + or - how far it
+    may be off (the corners of the box of possible data, as in `rounding.pole_spread`): its own error estimate
     where the data carry one (entry_errors True), else its block's precision times itself
     (`sequence_error`).
     """
@@ -331,6 +331,14 @@ def report(data, cond: Conditioning) -> None:
     warnings.warn_explicit(f"{cond}. Reported once per data set; every model holds it in model.conditioning "
                            "(see aeroworkbook.rounding.pole_spread, or method='svd')", IllConditionedWarning,
                            filename="aeroworkbook", lineno=0, module="aeroworkbook.realization")
+
+
+def _model_order(lam) -> np.ndarray:
+    """The poles in the order of every model's `poles()` (`model.order_poles`), so that pole_error[i]
+    belongs to model.poles()[i]."""
+    from .model import order_poles
+
+    return order_poles(lam)
 
 
 def _pole_error(seq, p: int, error, realize, poles) -> np.ndarray:
@@ -488,12 +496,12 @@ def conditioning(data, p: int, static: bool = False, method: str = "hankel", ran
         r = F.shape[0]
         cond = Conditioning(data.source, p, static, method, r, float(s[0] / s[r - 1]),
                             pole_error=_pole_error(seq, p, err, lambda x: svd_realization(x, p, rank=r)[0],
-                                                   np.linalg.eigvals(F)), **used)
+                                                   _model_order(np.linalg.eigvals(F))), **used)
     else:
         F, _, _, c = partial_realization(seq, p)
         cond = Conditioning(data.source, p, static, method, F.shape[0], float(c),
                             pole_error=_pole_error(seq, p, err, lambda x: _balanced_transition(x, p),
-                                                   np.linalg.eigvals(F)), **used)
+                                                   _model_order(np.linalg.eigvals(F))), **used)
     if report_it and cond.ill_conditioned:
         _REPORTED.add(data_fingerprint(data))
     return cond

@@ -110,3 +110,18 @@ def test_required_markov_counts():
     assert [r.required_markov(p, False) for p in range(4)] == [0, 2, 4, 6]
     assert [r.required_markov(p, True) for p in range(4)] == [0, 1, 3, 5]
     assert r.max_order(4, False) == 2 and r.max_order(4, True) == 2 and r.max_order(5, True) == 3
+
+
+def test_pole_errors_follow_the_order_of_the_models_poles(table1):
+    """pole_error[i] belongs to model.poles()[i]: for Table 1 at p = 1 the complex pair (first in
+    poles(), by decreasing real part) shares one error and the real pole at -4.5 has its own."""
+    from conftest import quiet_build
+
+    model = quiet_build(table1, 1)
+    poles, err = model.poles(), model.conditioning.pole_error
+    assert poles[0].imag > 0 and poles[1] == np.conj(poles[0]) and poles[2].imag == 0
+    assert err[0] == pytest.approx(err[1], rel=1e-12)
+    assert abs(err[2] - err[0]) > 0.1 * err[0]
+    spread = aw.rounding.pole_spread(table1, 1, n_samples=400)
+    # the real pole moves most over the rounding box too (the spread's order is also that of poles())
+    assert np.argmax(spread.relative_spread()) == np.argmax(err) == 2
