@@ -62,6 +62,7 @@ K_LOW = np.logspace(-2, -1, 21)
 
 @lru_cache(maxsize=1)
 def _low_k():
+    """{(p, static): (error relative to the band's largest |A_12|, error relative to |A_12| at each k)}."""
     from .. import example
     from ..modes import paper_modes
     from ..vlm import harmonic
@@ -69,26 +70,29 @@ def _low_k():
     data = example.data()
     A_ref = harmonic(example.wing(), paper_modes(), K_LOW)[:, 0, 1]
     errors = {}
-    for p, static in ((2, True), (2, False), (1, False)):
+    for p, static in ((1, False), (1, True)):
         A = build_quietly(data, p, static).frequency_response(K_LOW)[:, 0, 1]
         errors[(p, static)] = (np.abs(A - A_ref).max() / np.abs(A_ref).max(), np.abs((A - A_ref) / A_ref).max())
     return errors
 
 
+# The third-order model's error is determined to 2 figures: over the data's error box
+# (aeroworkbook.rounding.corners) it stays within 0.107-0.115, while the sixth-order model's with the
+# static condition ranges over 0.0055-0.0093, not even one figure (notebook 07, section 4).
 low_k_error = Exercise(
     NOTEBOOK, "low_k_error",
-    "The largest error of A_12 of the sixth-order model with the static condition (our lattice data) against the "
-    "vortex method on k = np.logspace(-2, -1, 21), relative to the largest |A_12| there, to 2 significant figures "
-    "(as a fraction, 0.01 for 1 %).",
-    Number(2), lambda: float(_low_k()[(2, True)][0]),
-    lambda ref: (f"{ref:#.2g}, that is {ref:.2%}: the error table's 'k <= 0.1' column for this model and element, "
-                 "on a finer grid of k"),
-    "A = aw.build_model(data, 2, static=True).frequency_response(k)[:, 0, 1] and A_ref = vlm.harmonic(...)[:, 0, 1]; "
+    "The largest error of A_12 of the third-order model without the static condition (our lattice data) against "
+    "the vortex method on k = np.logspace(-2, -1, 21), relative to the largest |A_12| there, to 2 significant "
+    "figures (as a fraction, 0.01 for 1 %).",
+    Number(2), lambda: float(_low_k()[(1, False)][0]),
+    lambda ref: (f"{ref:#.2g}, that is {ref:.0%}: the third-order model's entry of the error table's 'k <= 0.1' "
+                 "column, for one element on a finer grid of k, and determined by our data to these two figures"),
+    "A = aw.build_model(data, 1).frequency_response(k)[:, 0, 1] and A_ref = vlm.harmonic(...)[:, 0, 1]; "
     "then np.abs(A - A_ref).max() / np.abs(A_ref).max()",
-    lambda: [(_low_k()[(2, True)][0] * 100, "give a fraction, not a percentage: 0.01 for 1 %"),
-             (_low_k()[(2, False)][0], "that is the model without the static condition"),
-             (_low_k()[(2, True)][1], "that divides by |A_12| at each k; the question divides by the largest |A_12| "
-                                      "in the band")],
+    lambda: [(_low_k()[(1, False)][0] * 100, "give a fraction, not a percentage: 0.01 for 1 %"),
+             (_low_k()[(1, True)][0], "that is the model with the static condition"),
+             (_low_k()[(1, True)][1], "that is the model with the static condition, and divided by |A_12| at each "
+                                      "k; the question divides by the largest |A_12| in the band")],
 )
 
 EXERCISES = [richardson_A2, low_k_error]
