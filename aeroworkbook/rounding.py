@@ -17,7 +17,10 @@ import numpy as np
 from . import validation as _v
 from .aerodata import AeroData
 from .realization import (
+    _REPORTED,
     check_order,
+    conditioning,
+    data_fingerprint,
     fold_poles,
     markov_sequence,
     match_poles,
@@ -152,6 +155,8 @@ def corners(data: AeroData, n_samples: int = 16, seed: int = 0) -> list:
     A result that changes over these copies by more than its printed digits is not determined by
     the data: on another machine (another BLAS kernel, other round-off) it may come out anywhere
     in that range.  Data without entry errors (`markov_error`) use their relative precision.
+    The copies are the data's own uncertainty, not new data sets: they count as reported, so models
+    built from them do not repeat the data's IllConditionedWarning (`realization.report`).
     """
     if not isinstance(data, AeroData):
         raise ValueError(f"data must be an AeroData; got {_v.show(data)}")
@@ -168,7 +173,9 @@ def corners(data: AeroData, n_samples: int = 16, seed: int = 0) -> list:
         changes = {"markov": data.markov + mk * rng.choice([-1.0, 1.0], data.markov.shape)}
         if st is not None:
             changes["minus_int_phi"] = data.minus_int_phi + st * rng.choice([-1.0, 1.0], st.shape)
-        out.append(data.replace(**changes))
+        copy = data.replace(**changes)
+        _REPORTED.add(data_fingerprint(copy))
+        out.append(copy)
     return out
 
 
@@ -324,13 +331,8 @@ def stability(data: AeroData, p: int, static: bool = False, model=None, method: 
     p = check_order(p)
     static = _v.flag("static", static)
     if model is None:
-        import warnings
-
-        from .realization import IllConditionedWarning
-
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", IllConditionedWarning)   # the verdict is the report here
-            model = build_model(data, p, static, method=method)
+        conditioning(data, p, static, method=method, report_it=True)   # the verdict is the report here
+        model = build_model(data, p, static, method=method)
     poles = model.poles()
     if poles.size == 0:
         return Stability("stable", poles, np.zeros(0), (), np.zeros(0, complex), np.zeros((0, 2)))
