@@ -280,7 +280,7 @@ def _percent_bound(x: float) -> str:
         return "more than 100 % (the data do not determine it)"
     if x <= 0:
         return "nothing"
-    return f"less than {100 * 10.0 ** np.ceil(np.log10(x)):.2g} %"
+    return f"less than {100 * 10.0 ** np.ceil(np.log10(x)):g} %"
 
 
 def _percent(x: float) -> str:
