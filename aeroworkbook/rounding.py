@@ -30,8 +30,8 @@ from .realization import (
 )
 
 __all__ = ["half_unit", "printed_digits", "perturb_rounding", "pole_spread", "PoleSpread", "match_poles",
-           "corners", "pole_cloud", "determined", "determined_complex", "STABILITY", "CLOUD_SAMPLES", "Stability",
-           "stability"]
+           "corners", "over_box", "span", "pole_cloud", "determined", "determined_complex", "STABILITY",
+           "CLOUD_SAMPLES", "Stability", "stability"]
 
 
 def half_unit(x, digits: int) -> np.ndarray:
@@ -177,6 +177,37 @@ def corners(data: AeroData, n_samples: int = 16, seed: int = 0) -> list:
         _REPORTED.add(data_fingerprint(copy))
         out.append(copy)
     return out
+
+
+def over_box(data: AeroData, f, n_samples: int = 64, seed: int = 0) -> np.ndarray:
+    """f(d) for the data and for each of n_samples corners of their error box (`corners`), as an
+    array whose first entry is the data's own value: what another machine may get for f."""
+    if not callable(f):
+        raise ValueError(f"f must be a function of one AeroData; got {_v.show(f)}")
+    return np.array([f(d) for d in [data, *corners(data, n_samples, seed)]], dtype=float)
+
+
+def span(values, scale: float = 1.0, max_ratio: float = 30.0) -> str:
+    """A result's range over the box (`over_box`; values[0] the data's own) as text, times `scale`
+    (100 for percent): rounded outward at the unit of its spread (the next power of ten, at least
+    0.1), so that any value in the range prints the same; "< hi" if it reaches zero; "undetermined" if
+    it spans more than a factor max_ratio or is not finite; the value itself (one decimal) if it does
+    not move by 0.01."""
+    v = scale * _v.real_array("values", values)
+    if v.ndim != 1 or not v.size:
+        raise ValueError(f"values must be a non-empty 1-D array (over_box's); got shape {v.shape}")
+    max_ratio = _v.positive("max_ratio", max_ratio)
+    lo, hi = v.min(), v.max()
+    if not np.isfinite(hi) or not np.isfinite(lo):
+        return "undetermined"
+    if hi - lo < 0.01:                         # does not move with the Markov parameters
+        return f"{v[0]:.1f}"
+    if lo > 0 and hi > max_ratio * lo:
+        return "undetermined"
+    unit = max(10.0 ** np.ceil(np.log10(hi - lo)), 0.1)
+    decimals = max(0, -int(np.floor(np.log10(unit) + 1e-9)))
+    lo, hi = np.floor(lo / unit) * unit, np.ceil(hi / unit) * unit
+    return f"< {hi:.{decimals}f}" if lo <= 0 else f"{lo:.{decimals}f} to {hi:.{decimals}f}"
 
 
 def pole_cloud(data: AeroData, p: int, static: bool = False, n_samples: int = 400, seed: int = 0) -> PoleSpread:
