@@ -193,7 +193,11 @@ def span(values, scale: float = 1.0, max_ratio: float = 30.0) -> str:
     0.1), so that any value in the range prints the same; "< hi" if it reaches zero; "undetermined" if
     it spans more than a factor max_ratio or is not finite; the value itself (one decimal) if it does
     not move by 0.01."""
-    v = scale * _v.real_array("values", values)
+    try:
+        v = np.asarray(values, dtype=float)      # inf or nan (an unstable copy's overflow) say "undetermined"
+    except (TypeError, ValueError):
+        raise ValueError(f"values must be an array of real numbers; got {_v.show(values)}") from None
+    v = _v.number("scale", scale) * v
     if v.ndim != 1 or not v.size:
         raise ValueError(f"values must be a non-empty 1-D array (over_box's); got shape {v.shape}")
     max_ratio = _v.positive("max_ratio", max_ratio)

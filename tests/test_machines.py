@@ -172,3 +172,26 @@ def test_pole_cloud_says_which_poles_the_data_determine():
     assert p3.relative_spread().max() > 1
     with pytest.raises(ValueError, match="p must"):
         pole_cloud(data, -1)
+
+
+def test_over_box_and_span():
+    """over_box gives the data's own value first, then one per corner; span rounds the range outward at
+    the unit of its spread, so every value in the range prints the same, and refuses to give a range
+    that spans more than max_ratio."""
+    from aeroworkbook.rounding import over_box, span
+
+    data = aw.example.data()
+    values = over_box(data, lambda d: d.markov[3][0, 0], n_samples=8)
+    assert values.shape == (9,) and values[0] == data.markov[3][0, 0]
+    assert np.abs(values[1:] - values[0]).max() == pytest.approx(data.markov_error[3][0, 0], rel=1e-9)
+    assert span([0.071, 0.076, 0.074], scale=100) == "7 to 8"          # spread 0.5 -> unit 1
+    assert span([0.0712, 0.0713], scale=100) == "7.1"                    # moves by less than 0.01
+    assert span([0.004, 0.3], scale=100) == "undetermined"               # a factor of 75
+    assert span([0.0, 0.05], scale=100) == "< 10"
+    assert span([1.0, np.inf]) == "undetermined"
+    lo, hi = (float(x) for x in span([2.13, 2.71, 2.52]).split(" to "))
+    assert lo <= 2.13 and hi >= 2.71
+    with pytest.raises(ValueError, match="f must be a function"):
+        over_box(data, 3)
+    with pytest.raises(ValueError, match="values must be a non-empty 1-D array"):
+        span([])
