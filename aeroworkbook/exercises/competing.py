@@ -38,6 +38,23 @@ def _roger_steady():
             np.abs(at_zero - target).max())
 
 
+@lru_cache(maxsize=1)
+def _plain_steady_error() -> str:
+    """The sixth-order model's error at k = 0 without the static condition, as far as the data determine it:
+    over the data and their copies within the error estimates (`rounding.corners`), it hangs on the digits
+    of Phi^(3) that the lattice does not fix."""
+    from ..rounding import corners, determined
+
+    _, _, data = _example()
+    errors = []
+    for d in [data, *corners(data)]:
+        target = d.steady()
+        errors.append(np.abs(build_quietly(d, 2).steady() - target).max() / np.abs(target).max())
+    value = determined(100 * (max(errors) + min(errors)) / 2, 100 * (max(errors) - min(errors)) / 2, "")
+    return (f"off by {value}%" if value else
+            "off by an amount the data do not determine (it hangs on the digits of Phi^(3) the lattice does not fix)")
+
+
 roger_steady_error = Exercise(
     NOTEBOOK, "roger_steady_error",
     "How far the Roger fit (lags 0.2, 0.6, 20 frequencies 0.01 <= k <= 2) is from the steady force A0 + int Phi dt "
@@ -46,7 +63,7 @@ roger_steady_error = Exercise(
     Number(2), lambda: float(_roger_steady()[0]),
     lambda ref: (f"{ref:#.2g}, that is {ref:.2%}: a least-squares fit is close at k = 0 only as far as its lowest "
                  f"frequency allows; the Markov model with the static condition is exact there by construction, "
-                 f"without it off by {_roger_steady()[1]:.2%}"),
+                 f"without it {_plain_steady_error()}"),
     "evaluate the fit at k = 0 with candidates['Roger, lags 0.2, 0.6'].frequency_response(np.array([0.0]))[0], "
     "subtract data.steady(), and divide the largest |entry| by np.abs(data.steady()).max()",
     lambda: [(_roger_steady()[0] * 100, "give a fraction, not a percentage: 0.01 for 1 %"),
