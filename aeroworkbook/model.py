@@ -15,6 +15,7 @@ import numpy as np
 from . import realization as _r
 from . import validation as _v
 from .aerodata import AeroData, asymptotic_series, nonmemory_response, reduced_frequencies
+from .realization import order_poles
 
 __all__ = ["AeroModel", "StateSpaceModel", "FiniteStateModel", "build_model", "simulate", "order_poles"]
 
@@ -292,13 +293,6 @@ class FiniteStateModel(StateSpaceModel):
         poles = np.array2string(self.poles(), precision=4)
         return (f"FiniteStateModel({self.name}: p = {self.p}, N = {self.order}, m = {self.m}, "
                 f"stable = {self.is_stable()}, poles = {poles}, from {self.source!r})")
-
-
-def order_poles(lam) -> np.ndarray:
-    """lam as a complex array, by decreasing real part and, within a conjugate pair, positive imaginary
-    part first: the order of every model's `poles()` and of `realization.diagonalize`."""
-    lam = np.asarray(lam, dtype=complex).ravel()
-    return lam[np.lexsort((-lam.imag, -lam.real))]
 
 
 def _ordinal(n: int) -> str:

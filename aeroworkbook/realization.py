@@ -40,6 +40,8 @@ __all__ = [
     "match_poles",
     "static_condition",
     "diagonalize",
+    "order_poles",
+    "mark_reported",
 ]
 
 #: A model is called ill-conditioned when a pole may be off by more than this fraction of its
@@ -309,6 +311,12 @@ def data_fingerprint(data) -> str:
     return h.hexdigest()
 
 
+def mark_reported(data) -> None:
+    """Count the data set as reported: models built from it do not warn (copies of data that stand for
+    its own uncertainty, `rounding.corners`, are marked so)."""
+    _REPORTED.add(data_fingerprint(data))
+
+
 def forget_reports() -> None:
     """Forget which data sets have had their conditioning reported (so they warn again)."""
     _REPORTED.clear()
@@ -333,12 +341,12 @@ def report(data, cond: Conditioning) -> None:
                            filename="aeroworkbook", lineno=0, module="aeroworkbook.realization")
 
 
-def _model_order(lam) -> np.ndarray:
-    """The poles in the order of every model's `poles()` (`model.order_poles`), so that pole_error[i]
-    belongs to model.poles()[i]."""
-    from .model import order_poles
-
-    return order_poles(lam)
+def order_poles(lam) -> np.ndarray:
+    """lam as a complex array, by decreasing real part and, within a conjugate pair, positive imaginary
+    part first: the order of every model's `poles()`, of `diagonalize` and of a Conditioning's
+    pole_error."""
+    lam = np.asarray(lam, dtype=complex).ravel()
+    return lam[np.lexsort((-lam.imag, -lam.real))]
 
 
 def _pole_error(seq, p: int, error, realize, poles) -> np.ndarray:
@@ -496,12 +504,12 @@ def conditioning(data, p: int, static: bool = False, method: str = "hankel", ran
         r = F.shape[0]
         cond = Conditioning(data.source, p, static, method, r, float(s[0] / s[r - 1]),
                             pole_error=_pole_error(seq, p, err, lambda x: svd_realization(x, p, rank=r)[0],
-                                                   _model_order(np.linalg.eigvals(F))), **used)
+                                                   order_poles(np.linalg.eigvals(F))), **used)
     else:
         F, _, _, c = partial_realization(seq, p)
         cond = Conditioning(data.source, p, static, method, F.shape[0], float(c),
                             pole_error=_pole_error(seq, p, err, lambda x: _balanced_transition(x, p),
-                                                   _model_order(np.linalg.eigvals(F))), **used)
+                                                   order_poles(np.linalg.eigvals(F))), **used)
     if report_it and cond.ill_conditioned:
         _REPORTED.add(data_fingerprint(data))
     return cond

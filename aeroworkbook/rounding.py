@@ -17,11 +17,10 @@ import numpy as np
 from . import validation as _v
 from .aerodata import AeroData
 from .realization import (
-    _REPORTED,
     check_order,
     conditioning,
-    data_fingerprint,
     fold_poles,
+    mark_reported,
     markov_sequence,
     match_poles,
     partial_realization,
@@ -174,7 +173,7 @@ def corners(data: AeroData, n_samples: int = 16, seed: int = 0) -> list:
         if st is not None:
             changes["minus_int_phi"] = data.minus_int_phi + st * rng.choice([-1.0, 1.0], st.shape)
         copy = data.replace(**changes)
-        _REPORTED.add(data_fingerprint(copy))
+        mark_reported(copy)
         out.append(copy)
     return out
 
