@@ -994,6 +994,12 @@ def _aero_model(system: str, a: float, p: int, static: bool):
     return model
 
 
+@lru_cache(maxsize=16)
+def _wing_stability(p: int, static: bool):
+    """What our lattice's data determine about the wing's aerodynamic model (`rounding.stability`)."""
+    return rounding.stability(example.data(), p, static)
+
+
 @lru_cache(maxsize=32)
 def _state_space_curves(system: str, mu: float, sigma: float, a: float, p: int, static: bool, n_speeds: int):
     structure, _, _ = _flutter_system(system, mu, sigma, a)
@@ -1027,9 +1033,19 @@ def flutter_state(system: str = "typical section", U: float = 2.0, p: int = 2, s
     speeds, pk, point_pk = _pk_curves(system, mu, sigma, a, n_speeds)
     model, roots, point_ss = _state_space_curves(system, mu, sigma, a, p, static, n_speeds)
     notes = ""
-    if not model.is_stable():
-        notes = (f"The {model.name} aerodynamic model is unstable by itself (a pole at "
-                 f"{np.max(model.poles().real):+.3g}), so the state equation has no flutter boundary.")
+    verdict = _wing_stability(p, static) if system != "typical section" else None
+    if verdict is not None and verdict.verdict == "undetermined":
+        here = "stable" if model.is_stable() else "unstable"
+        notes = (f"The data do not determine whether the {model.name} aerodynamic model is stable (its poles "
+                 f"over the data's error box, notebook 08): on this machine it is {here}, so "
+                 + ("its flutter speed holds on this machine only." if model.is_stable() else
+                    "the state equation has no flutter boundary here."))
+    elif not model.is_stable():
+        top = int(np.argmax(model.poles().real))
+        where = (f"{model.poles().real[top]:+.3g}" if verdict is None
+                 else rounding.determined(model.poles().real[top], verdict.error[top]))
+        notes = (f"The {model.name} aerodynamic model is unstable by itself (a pole at {where}), so the "
+                 "state equation has no flutter boundary.")
     return FlutterState(system, U, p, static, model.name, model.is_stable(), speeds, roots, pk,
                         structure.state_space_roots(model, U), structure.pk_roots(U, A_of_k), reference,
                         point_pk, point_ss, notes)

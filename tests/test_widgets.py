@@ -446,3 +446,16 @@ def test_updates_from_two_threads_draw_one_at_a_time(make, control, value):
     first.join(30)
     second.join(30)
     assert len(seen) >= 3 and max(seen) == 1, f"draws overlapped: {seen}"
+
+
+def test_the_flutter_explorer_says_when_the_wing_model_is_not_determined():
+    """The wing's sixth-order models are stable on some machines and not on others (their stability is
+    not determined by the lattice's data): the explorer says so instead of calling them unstable; the
+    third-order static model is unstable on every machine, and its pole is printed to determined digits."""
+    wing = [s for s in W.FLUTTER_SYSTEMS if s != "typical section"][0]
+    for static in (False, True):
+        notes = W.flutter_state(wing, U=3.0, p=2, static=static).notes
+        assert "do not determine whether" in notes and "on this machine" in notes, notes
+    notes = W.flutter_state(wing, U=3.0, p=1, static=True).notes
+    assert "unstable by itself (a pole at 0.12)" in notes, notes
+    assert W.flutter_state(wing, U=3.0, p=1, static=False).notes == ""
