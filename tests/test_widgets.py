@@ -311,7 +311,13 @@ def test_flutter_sliders_move_the_root_locus():
 def test_flutter_state_of_the_wing_and_an_unstable_model():
     s = W.flutter_state("AR = 6 wing", U=3.0, p=2, static=True)
     assert "vortex method" in s.reference and s.pk.shape[1] == 3
-    assert abs(s.flutter_ss.speed / s.flutter_pk.speed - 1) < 0.01          # notebook 10: within 0.3 %
+    # The sixth-order static model's stability is not determined by the data (notebook 10): where this
+    # machine's round-off makes it stable, it flutters within 1 % of p-k (notebook 10, over the stable
+    # corners of the error box); where not, there is no boundary and the explorer says why.
+    if s.aero_stable:
+        assert abs(s.flutter_ss.speed / s.flutter_pk.speed - 1) < 0.01
+    else:
+        assert s.flutter_ss is None and "do not determine" in s.summary
     bad = W.flutter_state("AR = 6 wing", U=3.0, p=1, static=True)        # Table 2c's kind: unstable alone
     assert not bad.aero_stable and bad.flutter_ss is None
     assert "unstable by itself" in bad.summary
