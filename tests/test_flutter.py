@@ -64,11 +64,19 @@ def test_wing_state_space_matches_pk_on_the_lattice():
     A = aw.example.reference(k=k_grid)
     pk = wing.flutter_pk(interpolate_A(k_grid, A), U_max=10)
     with pytest.warns(aw.IllConditionedWarning):
+        third = aw.build_model(aw.example.data(), 1)
         model = aw.build_model(aw.example.data(), 2, static=True)
         unstable = aw.build_model(aw.example.data(), 1, static=True)
-    ss = wing.flutter_state_space(model, U_max=10)
-    assert ss.speed == pytest.approx(pk.speed, rel=0.01)
-    assert ss.frequency == pytest.approx(pk.frequency, rel=0.02)
+    # The third-order model is stable over the whole sampled error box and flutters 6-7 % below p-k there
+    # (notebook 10: U_F = 3.04 to 3.07 against 3.263).
+    ss3 = wing.flutter_state_space(third, U_max=10)
+    assert -0.08 < ss3.speed / pk.speed - 1 < -0.05
+    # The sixth-order static model's stability is not determined by the data: where this machine's
+    # round-off makes it stable, it flutters within 1 % of p-k (notebook 10, over the stable corners).
+    if model.is_stable():
+        ss = wing.flutter_state_space(model, U_max=10)
+        assert ss.speed == pytest.approx(pk.speed, rel=0.01)
+        assert ss.frequency == pytest.approx(pk.frequency, rel=0.02)
     with pytest.raises(ValueError, match="itself unstable"):
         wing.flutter_state_space(unstable)
 

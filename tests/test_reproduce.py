@@ -19,8 +19,12 @@ def test_models_of_the_example(example):
     data, models, _ = example
     assert set(models) >= {"0th order", "3rd order", "6th order", "3rd order, static condition",
                            "6th order, static condition"}
-    assert not models["3rd order, static condition"].is_stable()   # as in the paper's Table 2c
-    assert models["6th order, static condition"].is_stable()
+    # Determined over the error box (rounding.stability): the third order stable, with the static
+    # condition unstable as in the paper's Table 2c; the sixth order's stability is not determined.
+    assert aw.rounding.stability(data, 1).verdict == "stable" and models["3rd order"].is_stable()
+    assert aw.rounding.stability(data, 1, True).verdict == "unstable"
+    assert not models["3rd order, static condition"].is_stable()
+    assert aw.rounding.stability(data, 2, True).verdict == "undetermined"
 
 
 def test_every_model_approaches_the_0th_order_at_large_k(example):
