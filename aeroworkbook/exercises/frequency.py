@@ -43,8 +43,9 @@ def _A12_slips():
 
 model_response = Exercise(
     NOTEBOOK, "model_response",
-    "A_model,12(k) at k = 0.5 of the sixth-order model (p = 2, no static condition) from Table 1, by Eq. (24) with "
-    "your own numpy, a complex number to 3 significant figures (of its modulus) in each part.",
+    "A_model,12(k) at k = 0.5 of the sixth-order model (p = 2, no static condition) built from exactly the printed "
+    "numbers of Table 1, by Eq. (24) with your own numpy, a complex number to 3 significant figures (of its modulus) "
+    "in each part.",
     Array((), 3, complex_ok=True), _A12,
     lambda ref: (f"A_model,12(0.5) = {ref:.4f}, the same as model.frequency_response([0.5])[0, 0, 1]"),
     "evaluate -k^2 A2 + jk A1 + A0 + H (jk I - F)^-1 G with np.linalg.solve(1j * k * np.eye(6) - F, G) and take "

@@ -102,7 +102,8 @@ def _residual():
 static_residual = Exercise(
     NOTEBOOK, "static_residual",
     "The residual H F^-1 G + int Phi dt of Eq. (28) for the sixth-order model WITHOUT the static condition "
-    "(Table 2b), a 3 x 3 matrix, to 2 significant figures of its largest entry.",
+    "(Table 2b) built from exactly the printed numbers of Table 1, a 3 x 3 matrix, to 2 significant figures of its "
+    "largest entry.",
     Array((3, 3), 2), _residual,
     lambda ref: (f"its largest entry is {np.abs(ref).max():#.2g}: without the static condition nothing ties "
                  "H F^-1 G to -int Phi dt; with it (Table 2d) the residual is zero to round-off"),
