@@ -76,9 +76,9 @@ def _low_k():
     return errors
 
 
-# The third-order model's error is determined to 2 figures: over the data's error box
+# The third-order model's error is determined to 2 figures: over 16 corners of the data's error box
 # (aeroworkbook.rounding.corners) it stays within 0.107-0.115, while the sixth-order model's with the
-# static condition ranges over 0.0055-0.0093, not even one figure (notebook 07, section 4).
+# static condition is not determined to one figure (notebook 07, section 4, bounds it by 10 % only).
 low_k_error = Exercise(
     NOTEBOOK, "low_k_error",
     "The largest error of A_12 of the third-order model without the static condition (our lattice data) against "
