@@ -198,6 +198,11 @@ def open_in_lab(browser, lab, width, height, file_browser=False):
     page.get_by_role("menuitem", name=re.compile(r"^Run$")).click()
     page.get_by_role("menuitem", name=re.compile(r"^Run All Cells")).click()
     wait_for_explorer(page)
+    # Run All leaves the last cell in view; JupyterLab does not lay out cells out of view (their text
+    # reads empty), so bring the explorer back, as a reader would scroll to it.
+    page.locator(EXPLORER).first.scroll_into_view_if_needed()
+    page.wait_for_function(f"() => document.querySelector('{EXPLORER} .aw-summary').innerText.length > 0",
+                           timeout=30_000)
     return page
 
 
