@@ -81,8 +81,7 @@ def test_every_notebook_is_in_the_edition_and_no_solution_survives(edition):
             assert not re.search(rf"(?<![\d.]){re.escape(form)}(?!\d)", text), f"{name} prints the answer {form}"
 
 
-@pytest.mark.parametrize("name", NOTEBOOKS)
-def test_student_notebook_runs_top_to_bottom(edition, name):
+def _runs_top_to_bottom(edition, name):
     nb = nbformat.read(edition / name, as_version=4)
     env_backend = os.environ.get("MPLBACKEND")
     os.environ["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"
@@ -97,3 +96,17 @@ def test_student_notebook_runs_top_to_bottom(edition, name):
     assert "Correct." not in text
     prompts = sum("exercise" in c.get("metadata", {}).get("tags", []) for c in nb.cells)
     assert text.count("Not yet. Replace None with your answer") == prompts
+
+
+# The runs are the suite's longest tests: two classes, so that pytest-xdist (--dist loadscope) gives
+# each half to a worker of its own instead of queueing all twelve on one.
+class TestEveryOtherStudentNotebookRuns:
+    @pytest.mark.parametrize("name", NOTEBOOKS[0::2])
+    def test_student_notebook_runs_top_to_bottom(self, edition, name):
+        _runs_top_to_bottom(edition, name)
+
+
+class TestTheOtherStudentNotebooksRun:
+    @pytest.mark.parametrize("name", NOTEBOOKS[1::2])
+    def test_student_notebook_runs_top_to_bottom(self, edition, name):
+        _runs_top_to_bottom(edition, name)
