@@ -23,6 +23,7 @@ from .realization import (
     mark_reported,
     markov_sequence,
     match_poles,
+    order_poles,
     partial_realization,
     sequence_error,
     transition_matrix,
@@ -108,6 +109,16 @@ class PoleSpread:
                 & (b[:, 2] - pad <= matched.imag) & (matched.imag <= b[:, 3] + pad))
 
 
+def _rebuilt_poles(seq, seqs, p: int):
+    """(nominal, samples): the poles from seq by Eq. (19), in the order of model.poles(), and those of each
+    perturbed sequence of seqs, column i matched to nominal[i].  Only F = S0^-1 S1 sets the poles (the
+    static condition changes H alone), so the perturbed sequences go through Eq. (19) as one batch."""
+    nominal = np.linalg.eigvals(partial_realization(seq, p)[0]) if p else np.zeros(0, complex)
+    nominal = order_poles(nominal)
+    poles = np.linalg.eigvals(transition_matrix(seqs, p)) if p else np.zeros((len(seqs), 0), complex)
+    return nominal, np.stack([match_poles(nominal, row) for row in poles])
+
+
 def pole_spread(data: AeroData, p: int, static: bool = False, n_samples: int = 2000, seed: int = 0,
                 digits: int | None = None, sampling: str = "vertices") -> PoleSpread:
     """Rebuild the model of degree p from n_samples rounding-perturbed copies of data.
@@ -133,14 +144,8 @@ def pole_spread(data: AeroData, p: int, static: bool = False, n_samples: int = 2
                     "use fewer samples (2000 give the cloud's extent to about a percent)")
     rng = np.random.default_rng(seed)
     seq = markov_sequence(data, p, static)
-    nominal = np.linalg.eigvals(partial_realization(seq, p)[0]) if p else np.zeros(0, complex)
-    nominal = nominal[np.lexsort((-nominal.imag, -nominal.real))]        # the order of model.poles()
-    # Only F = S0^-1 S1 sets the poles (the static condition changes H alone), so the
-    # perturbed sequences of Eq. (18) go through Eq. (19) as one batch.
     seqs = perturb_rounding(seq, digits, rng, n_samples, sampling)
-    poles = np.linalg.eigvals(transition_matrix(seqs, p)) if p else np.zeros((n_samples, 0), complex)
-    samples = np.stack([match_poles(nominal, row) for row in poles])
-    return PoleSpread(p, static, digits, sampling, nominal, samples)
+    return PoleSpread(p, static, digits, sampling, *_rebuilt_poles(seq, seqs, p))
 
 
 # --- What the data determine: results over the box of data within their error estimates -------------
@@ -226,13 +231,9 @@ def pole_cloud(data: AeroData, p: int, static: bool = False, n_samples: int = 40
                     "use fewer samples (400 give the cloud's extent to a few percent)")
     seq = markov_sequence(data, p, static)
     err = sequence_error(data, p, static)
-    nominal = np.linalg.eigvals(partial_realization(seq, p)[0]) if p else np.zeros(0, complex)
-    nominal = nominal[np.lexsort((-nominal.imag, -nominal.real))]
     rng = np.random.default_rng(seed)
     seqs = seq + err * rng.choice([-1.0, 1.0], (n_samples, *seq.shape))
-    poles = np.linalg.eigvals(transition_matrix(seqs, p)) if p else np.zeros((n_samples, 0), complex)
-    samples = np.stack([match_poles(nominal, row) for row in poles])
-    return PoleSpread(p, static, None, "error corners", nominal, samples)
+    return PoleSpread(p, static, None, "error corners", *_rebuilt_poles(seq, seqs, p))
 
 
 def _error(error) -> float:
