@@ -179,10 +179,12 @@ case "$cmd" in
             "${extra[@]}" "$@" ;;
     app)
         setup
-        # voila.json (read from this directory) ends the kernel of a closed page within a minute; the
-        # template in app/jupyter is Voila's lab template without the icon font it fetches from a CDN.
+        # voila.json (read from this directory) keeps one kernel running the app ahead of the next reader
+        # and ends the kernel of a closed page within a minute; the template in app/jupyter is Voila's lab
+        # template without the icon font it fetches from a CDN; app/voila_server.py is Voila without the
+        # traceback a closed page leaves in its log.
         JUPYTER_PATH="$PWD/app/jupyter${JUPYTER_PATH:+:$JUPYTER_PATH}" \
-            exec "$VENV/bin/voila" --template=aeroworkbook app/explorer.ipynb "$@" ;;
+            exec "$PY" app/voila_server.py --template=aeroworkbook app/explorer.ipynb "$@" ;;
     test)
         setup
         "$VENV/bin/ruff" check .

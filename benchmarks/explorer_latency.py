@@ -17,7 +17,10 @@ Then each control of the explorer and of the flutter explorer, used `--controls`
 between two values), from the input event (a key, a click, a dropdown's change) to both canvases
 drawn anew, side by side with that explorer's own slider (issue 27's goal: every control within 2x
 the slider); and the start-up, from the page's navigation to both canvases drawn, once with the
-server just started and once more (its cache warm).  Needs Debian's chromium and Python playwright.
+server just started and once more (its cache warm).  Last, the app as `bash workbook.sh app` serves it
+(its voila.json keeps one kernel running the app ahead of the next reader): the first page opened as the
+server starts, with a fresh cache, then `--app` more, each a while after the one before.
+Needs Debian's chromium and Python playwright.
 """
 
 from __future__ import annotations
@@ -178,16 +181,43 @@ def control_times(page, act, uses: int) -> list:
     return times
 
 
-def start_up(browser, server, kind: str) -> float:
-    """Milliseconds from the page's navigation to both canvases drawn."""
+def start_up(browser, url: str) -> float:
+    """Milliseconds from the page's navigation to the first two canvases drawn (the app: its first tab)."""
     page = browser.new_page(viewport={"width": 1366, "height": 900})
     page.add_init_script(PROBE)
-    page.goto(server.url(f"/voila/render/{kind}.ipynb"), timeout=300_000)
-    page.wait_for_function("() => new Set(window.__aw.draws.map(d => d[1])).size === 2", timeout=300_000)
+    page.goto(url, timeout=300_000)
+    page.wait_for_function("() => [0, 1].every(i => window.__aw.draws.some(d => d[1] === i))", timeout=300_000)
     t = page.evaluate("() => { const first = {}; for (const [t, i] of window.__aw.draws) if (!(i in first))"
-                      " first[i] = t; return Math.max(...Object.values(first)); }")
+                      " first[i] = t; return Math.max(first[0], first[1]); }")
     page.close()
     return t
+
+
+#: Seconds between two visits of the app: Voila starts the next kernel 1 s after a page takes the preheated
+#: one, and that kernel runs the app (about 5 s here; a busy machine takes longer) before the next reader comes.
+APP_REFILL_S = 30
+
+
+def app_start_up(browser, uses: int) -> list:
+    """The app as `bash workbook.sh app` serves it (voila.json: one preheated kernel), with a fresh cache:
+    the first page opened as soon as the server answers (its kernel still running the app), then `uses` more,
+    each APP_REFILL_S after the one before."""
+    import time
+
+    from browser_support import app
+
+    with tempfile.TemporaryDirectory() as tmp:
+        env = environment(Path(tmp))
+        env["AEROWORKBOOK_CACHE"] = str(Path(tmp) / "cache")
+        server = app(env)
+        try:
+            times = [start_up(browser, server.url("/"))]
+            for _ in range(uses):
+                time.sleep(APP_REFILL_S)
+                times.append(start_up(browser, server.url("/")))
+        finally:
+            server.stop()
+    return times
 
 
 def every_control(browser, server, uses: int) -> dict:
@@ -219,6 +249,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--moves", type=int, default=20, help="slider moves measured for each (default 20)")
     parser.add_argument("--controls", type=int, default=15, help="uses of every control (default 15; 0: skip)")
+    parser.add_argument("--app", type=int, default=3, help="warm visits of the app after the first (default 3; "
+                        "0: skip the app)")
     args = parser.parse_args()
     if CHROMIUM is None:
         sys.exit("Chromium is not installed (Debian: apt-get install chromium)")
@@ -229,12 +261,15 @@ def main():
         for name, source in CELLS.items():
             (root / f"{name}.ipynb").write_text(notebook(source))
         server = voila(root, environment(root), root)
-        results, startup, controls = {}, {}, {}
+        results, startup, controls, app_times = {}, {}, {}, []
         try:
             with sync_playwright() as p:
                 browser = launch(p)
                 for kind in ("explorer", "flutter"):
-                    startup[kind] = [start_up(browser, server, kind), start_up(browser, server, kind)]
+                    url = server.url(f"/voila/render/{kind}.ipynb")
+                    startup[kind] = [start_up(browser, url), start_up(browser, url)]
+                if args.app:
+                    app_times = app_start_up(browser, args.app)
                 for kind in ("explorer", "common"):
                     page = browser.new_page(viewport={"width": 1366, "height": 900})
                     page.add_init_script(PROBE)
@@ -256,6 +291,12 @@ def main():
     for kind, (first, again) in startup.items():
         print(f"start-up ({kind} notebook), navigation to both figures: {first / 1000:.1f} s the first time "
               f"(a fresh cache unless AEROWORKBOOK_CACHE is set), {again / 1000:.1f} s the second (warm cache)")
+    if app_times:
+        warm = sorted(app_times[1:])
+        print(f"start-up (the app, `bash workbook.sh app`, one preheated kernel), navigation to the first tab's "
+              f"figures: {app_times[0] / 1000:.1f} s opened as the server starts (a fresh cache)"
+              + (f", then {statistics.median(warm) / 1000:.1f} s (median of {len(warm)}; min {warm[0] / 1000:.1f}, "
+                 f"max {warm[-1] / 1000:.1f}) each {APP_REFILL_S} s after the last" if warm else ""))
     if controls:
         report_controls(controls)
 

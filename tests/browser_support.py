@@ -121,10 +121,14 @@ def voila(target: Path, env: dict, cwd: Path) -> Server:
 
 
 def app(env: dict) -> Server:
-    """The Voila app as `bash workbook.sh app` starts it (from the repository, with its voila.json)."""
+    """The Voila app as `bash workbook.sh app` starts it (from the repository, with its voila.json).
+
+    Ready when it serves a static file: a request for the page itself would take the kernel that voila.json
+    has it run ahead of the first reader (the preheated kernel)."""
     port, token = free_port(), secrets.token_hex(16)
     return Server(["bash", str(ROOT / "workbook.sh"), "app", "--no-browser", f"--port={port}",
-                   "--Voila.ip=127.0.0.1", f"--token={token}"], env, ROOT, port, token, "/")
+                   "--Voila.ip=127.0.0.1", f"--token={token}"], env, ROOT, port, token,
+                  "/voila/static/voila-style.js")
 
 
 def jupyterlab(root_dir: Path, env: dict, cwd: Path) -> Server:

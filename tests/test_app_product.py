@@ -242,3 +242,50 @@ def test_app_on_a_phone_gives_its_width_to_the_figures(browser, app):
         assert text["x"] - intro["x"] >= 8, "the introduction's text touches the screen's edge"
     finally:
         page.close()
+
+
+# ------------------------------------------------------------------ the app's log on a closed page
+
+def _logged_by_asyncio(exception, message="Task exception was never retrieved") -> list:
+    """What asyncio's own handler logs for an exception nobody retrieved, with the app's filter on."""
+    import asyncio
+    import logging
+
+    spec = importlib.util.spec_from_file_location("voila_server", ROOT / "app" / "voila_server.py")
+    voila_server = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(voila_server)
+    records = []
+    handler = logging.Handler()
+    handler.emit = records.append
+    logger = logging.getLogger("asyncio")
+    logger.addHandler(handler)
+    installed = voila_server.install()
+    assert voila_server.install() is installed                 # once only
+    loop = asyncio.new_event_loop()
+    try:
+        loop.default_exception_handler({"message": message, "exception": exception})
+    finally:
+        loop.close()
+        logger.removeHandler(handler)
+        logger.removeFilter(installed)
+    return records
+
+
+def test_app_log_drops_only_the_closed_page_traceback():
+    """jupyter_server leaves tornado's write_message unawaited, so a page closed while its kernel sends
+    leaves asyncio's "Task exception was never retrieved ... WebSocketClosedError" in Voila's log; the app's
+    server drops that record and no other."""
+    from tornado.websocket import WebSocketClosedError
+
+    assert _logged_by_asyncio(WebSocketClosedError()) == []
+    assert _logged_by_asyncio(WebSocketClosedError(), "Future exception was never retrieved") == []
+    kept = _logged_by_asyncio(RuntimeError("a real fault"))
+    assert len(kept) == 1 and "Task exception was never retrieved" in kept[0].getMessage()
+    assert len(_logged_by_asyncio(WebSocketClosedError(), "Exception in callback")) == 1
+
+
+def test_app_is_served_with_the_filter():
+    """`bash workbook.sh app` runs Voila through app/voila_server.py (which installs the filter)."""
+    script = (ROOT / "workbook.sh").read_text()
+    app = script[script.index("    app)"):script.index(";;", script.index("    app)"))]
+    assert "app/voila_server.py" in app and "bin/voila\"" not in app, app
