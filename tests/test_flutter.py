@@ -306,3 +306,39 @@ def test_pk_tracks_every_mode_past_the_flutter_speed(section):
 def test_example_generalized_masses_refuses_a_bad_n_naming_it(n, error):
     with pytest.raises(error, match=r"^n |n = "):
         aw.example.generalized_masses(n=n)
+
+
+def test_state_space_search_where_no_root_is_oscillatory_at_high_speed():
+    """mu = 5, omega_h / omega_theta = 0.1, a = -0.4 (the flutter explorer's slider ends) with p = 1 and the
+    static condition: from U = 3.6 on every root of the state equation is real, and the search stopped with
+    numpy's "zero-size array to reduction operation".  A speed without an oscillatory root cannot flutter;
+    the boundary below it is found as before."""
+    system = textbook.structure(mu=5.0, sigma=0.1, a=-0.4)
+    model = system.aero_model(1, static=True)
+    r = system.state_space_roots(model, 4.0)
+    assert not np.any(r.imag > 1e-9)                                   # the case: no oscillatory root
+    found = system.flutter_state_space(model)
+    assert isinstance(found, FlutterPoint) and 1.0 < found.speed < 3.6
+    osc = (r := system.state_space_roots(model, found.speed))[r.imag > 1e-9]
+    assert np.max(osc.real) == pytest.approx(0.0, abs=1e-9)
+    speeds, locus, search = aw.flutter.state_space_sweep(system, model)
+    assert search.speed == found.speed and locus.shape == (121, 5)
+
+
+def test_pk_iteration_converges_in_few_roots_to_the_same_root(section):
+    """The secant on k (`_pk_mode`) reaches the p-k iteration's fixed point to its tolerance in a handful of
+    root solves: 5.35 a mode here, against 7.95 for the plain iteration (12 for the explorer's tabulated A(k)),
+    so that a slider at a new value redraws sooner.  6.5 leaves a root solve in four for round-off."""
+    calls = []
+    A = section.theodorsen
+
+    def counted(k):
+        calls.append(k)
+        return A(k)
+    speeds = np.linspace(0.3, 2.1, 10)
+    for U in speeds:
+        roots = section.pk_roots(U, counted)
+        for p in roots:                                                 # each a fixed point: k = Im p / U
+            D = p**2 * section.M + section.K - section.nu * U**2 * A(p.imag / U)
+            assert abs(np.linalg.det(D)) < 1e-8, (U, p)
+    assert len(calls) / (2 * len(speeds)) < 6.5, len(calls) / (2 * len(speeds))

@@ -298,17 +298,37 @@ def state_space_sweep(system: ModalSystem, model, U_max: float = 6.0, n_scan: in
 
 def _pk_mode(p_squared, U, rank, w, tol, max_iter):
     """The fixed point p = (the rank-th lowest-frequency root at k = Im(p) / U), from p = j w;
-    p_squared(k): the m values of p^2 at k."""
-    p = 1j * w
-    for _ in range(max_iter):
-        cand = np.sqrt(p_squared(max(abs(p.imag), 1e-8) / U).astype(complex))
+    p_squared(k): the m values of p^2 at k.
+
+    Each step takes the root at the k of the last root (the p-k iteration); from the second step on, k is
+    the secant's zero of Im(p(k)) / U - k where that is no more than MAX_SECANT times the plain step
+    (about 5 roots to 1e-10 instead of 12: the iteration's own steps shrink by a steady ratio)."""
+    def root(k):
+        cand = np.sqrt(p_squared(k).astype(complex))
         cand = np.where(cand.imag < 0, -cand, cand)
-        new = cand[np.lexsort((cand.real, cand.imag))][rank]
+        return cand[np.lexsort((cand.real, cand.imag))][rank]
+
+    p = 1j * w
+    k = max(w, 1e-8) / U
+    k_last = step_last = None
+    for _ in range(max_iter):
+        new = root(k)
         done = abs(new - p) < tol * max(1.0, abs(p))
         p = new
         if done:
             break
+        step = max(abs(p.imag), 1e-8) / U - k            # the plain p-k step from k
+        k_next = k + step
+        if step_last is not None and step != step_last:
+            secant = k - step * (k - k_last) / (step - step_last)
+            if secant > 0 and abs(secant - k) <= MAX_SECANT * abs(step):
+                k_next = secant
+        k_last, step_last, k = k, step, k_next
     return p
+
+
+#: The longest secant step `_pk_mode` takes, in plain p-k steps (a longer one would leave the branch).
+MAX_SECANT = 10.0
 
 
 def _followed(rows) -> np.ndarray:
@@ -348,11 +368,17 @@ def _scan(U_max, n_scan) -> np.ndarray:
     return np.linspace(U_max / n_scan, U_max, n_scan)
 
 
+def _growth(roots) -> float:
+    """The largest real part of `roots`; -inf where there are none (the state equation at a speed where no
+    root is oscillatory: none can flutter there)."""
+    return float(np.max(roots.real)) if roots.size else -np.inf
+
+
 def _boundary(roots_of_U, U_max, n_scan, method) -> FlutterResult:
     Us = _scan(U_max, n_scan)
     U_max = float(Us[-1])
     searched = (float(Us[0]), float(U_max))
-    growth = np.array([np.max(roots_of_U(U).real) for U in Us])
+    growth = np.array([_growth(roots_of_U(U)) for U in Us])
     if growth[0] >= 0:
         # unstable from the lowest speed on: there is no boundary to cross (not "no flutter")
         raise ArgumentValueError(f"the system is unstable already at U = {Us[0]:.3g} (largest growth rate "
@@ -368,8 +394,11 @@ def _boundary(roots_of_U, U_max, n_scan, method) -> FlutterResult:
         # Brent's method keeps the scan's bracket, as bisection would, and reaches 1e-12 of U in about 8 root
         # solves instead of bisection's 35 (the growth rate is smooth between two scan points; each solve is
         # an eigenvalue problem, for p-k an iteration): a slider at a new value redraws in half the time.
-        U = brentq(lambda u: float(np.max(roots_of_U(u).real)), lo, hi, xtol=1e-12 * hi, rtol=1e-12)
+        # Where no root is oscillatory (-inf) it takes -1: only the sign keeps the bracket.
+        U = brentq(lambda u: max(_growth(roots_of_U(u)), -1.0), lo, hi, xtol=1e-12 * hi, rtol=1e-12)
     r = roots_of_U(U)
+    if not r.size:                       # the crossing's stable side, where no root is oscillatory yet
+        r = roots_of_U(hi)
     crit = r[np.argmax(r.real)]
     return FlutterPoint(speed=float(U), frequency=float(abs(crit.imag)), method=method, searched=searched)
 
