@@ -220,6 +220,56 @@ def app_start_up(browser, uses: int) -> list:
     return times
 
 
+def lab_run_all(browser, runs: int) -> list:
+    """Notebook 08 in JupyterLab (a copy, a fresh cache): seconds from "Run All Cells" to the explorer's two
+    canvases drawn, the first time (cold: a new kernel, the lattice computed) and `runs` more times after
+    "Restart Kernel and Run All Cells" (warm: a new kernel, the cache filled)."""
+    import re
+    import shutil
+
+    from browser_support import ROOT, jupyterlab
+
+    with tempfile.TemporaryDirectory() as tmp:
+        root = Path(tmp)
+        shutil.copytree(ROOT / "notebooks", root / "notebooks")
+        server = jupyterlab(root / "notebooks", environment(root), root)
+        times = []
+        try:
+            page = browser.new_page(viewport={"width": 1400, "height": 1000})
+            page.add_init_script(PROBE)
+            page.goto(server.url("/lab/tree/08-explorer.ipynb") + "&reset", timeout=300_000)
+            page.wait_for_selector(".jp-Notebook", timeout=120_000)
+            try:                                # a cold start may ask for a kernel: take the default
+                page.locator(".jp-Dialog .jp-mod-accept").click(timeout=5_000)
+            except Exception:
+                pass
+            page.wait_for_function("() => !!document.querySelector('.jp-Notebook-ExecutionIndicator,"
+                                   " .jp-Toolbar-kernelStatus')", timeout=60_000)
+            page.wait_for_timeout(3000)
+            for n in range(runs + 1):
+                if n == 0:
+                    page.get_by_role("menuitem", name=re.compile(r"^Run$")).click()
+                    item = page.get_by_role("menuitem", name=re.compile(r"^Run All Cells"))
+                else:
+                    page.get_by_role("menuitem", name=re.compile(r"^Kernel$")).click()
+                    page.get_by_role("menuitem", name=re.compile(r"^Restart Kernel and Run All Cells")).click()
+                    item = page.locator(".jp-Dialog .jp-mod-accept")
+                page.evaluate("() => { window.__aw.draws = []; }")
+                item.click()
+                t0 = page.evaluate("() => performance.now()")
+                # the explorer's canvases: the first two of the page's live figures, drawn after the click
+                page.wait_for_function(f"() => [0, 1].every(i => window.__aw.draws.some(d => d[1] === i"
+                                       f" && d[0] > {t0}))", timeout=300_000)
+                t = page.evaluate(f"() => Math.max(...[0, 1].map(i => Math.min(...window.__aw.draws"
+                                  f".filter(d => d[1] === i && d[0] > {t0}).map(d => d[0]))))")
+                times.append((t - t0) / 1000)
+                page.wait_for_timeout(5000)      # the rest of the notebook runs on
+            page.close()
+        finally:
+            server.stop()
+    return times
+
+
 def every_control(browser, server, uses: int) -> dict:
     results = {}
     for kind, controls in CONTROLS.items():
@@ -249,6 +299,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--moves", type=int, default=20, help="slider moves measured for each (default 20)")
     parser.add_argument("--controls", type=int, default=15, help="uses of every control (default 15; 0: skip)")
+    parser.add_argument("--lab", type=int, default=2, help="warm runs of notebook 08 in JupyterLab after the "
+                        "first (default 2; 0: skip JupyterLab)")
     parser.add_argument("--app", type=int, default=3, help="warm visits of the app after the first (default 3; "
                         "0: skip the app)")
     args = parser.parse_args()
@@ -261,7 +313,7 @@ def main():
         for name, source in CELLS.items():
             (root / f"{name}.ipynb").write_text(notebook(source))
         server = voila(root, environment(root), root)
-        results, startup, controls, app_times = {}, {}, {}, []
+        results, startup, controls, app_times, lab_times = {}, {}, {}, [], []
         try:
             with sync_playwright() as p:
                 browser = launch(p)
@@ -270,6 +322,8 @@ def main():
                     startup[kind] = [start_up(browser, url), start_up(browser, url)]
                 if args.app:
                     app_times = app_start_up(browser, args.app)
+                if args.lab:
+                    lab_times = lab_run_all(browser, args.lab)
                 for kind in ("explorer", "common"):
                     page = browser.new_page(viewport={"width": 1366, "height": 900})
                     page.add_init_script(PROBE)
@@ -297,6 +351,11 @@ def main():
               f"figures: {app_times[0] / 1000:.1f} s opened as the server starts (a fresh cache)"
               + (f", then {statistics.median(warm) / 1000:.1f} s (median of {len(warm)}; min {warm[0] / 1000:.1f}, "
                  f"max {warm[-1] / 1000:.1f}) each {APP_REFILL_S} s after the last" if warm else ""))
+    if lab_times:
+        print(f"notebook 08 in JupyterLab, Run All to the explorer's figures: {lab_times[0]:.1f} s the first time "
+              "(a new kernel, a fresh cache)" + (", then " + ", ".join(f"{t:.1f}" for t in lab_times[1:])
+                                                 + " s (Restart Kernel and Run All, the cache warm)"
+                                                 if lab_times[1:] else ""))
     if controls:
         report_controls(controls)
 

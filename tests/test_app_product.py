@@ -228,7 +228,8 @@ def test_app_loads_with_no_shared_module_version_warning(browser, app):
 
 def test_app_on_a_phone_gives_its_width_to_the_figures(browser, app):
     """At 390 x 844 the page's margins and the tab's padding took 74 px, so the figures were drawn 316 px
-    wide, their legends at 7.8 px; the app's template gives them the width (at least 360 px)."""
+    wide, their legends at 7.8 px; the app's template gives them the width (at least 360 px), and the live
+    figures' legends are sized for that width (10 px or more)."""
     page, _ = open_app(browser, app, 390, 844)
     canvases = "Array.from(document.querySelectorAll('.aw-explorer .jupyter-matplotlib-canvas-div canvas:first-child'))"
     try:
@@ -237,6 +238,15 @@ def test_app_on_a_phone_gives_its_width_to_the_figures(browser, app):
                                "x.getBoundingClientRect().width > 0); }", timeout=180_000)
         widths = page.evaluate(f"() => {canvases}.map(c => c.getBoundingClientRect().width)")
         assert len(widths) == 2 and min(widths) >= 360, widths
+        # the legends' text at the width shown: 10 px or more (the font size comes from `legend_points`)
+        from matplotlib.figure import Figure
+
+        from aeroworkbook.ui.canvas import PANEL_SHAPES
+        from aeroworkbook.ui.figures import PHONE_LEGEND_PX, legend_points
+
+        for (w_px, h_px), shown in zip(PANEL_SHAPES.values(), widths):
+            ax = Figure(figsize=(w_px / 100, h_px / 100), dpi=100).add_subplot()
+            assert legend_points(ax, True, 0.0) * 100 / 72 * shown / w_px >= PHONE_LEGEND_PX, (w_px, shown)
         intro = page.locator(".jp-MarkdownCell").first.bounding_box()
         text = page.locator(".jp-MarkdownCell .jp-RenderedMarkdown").first.bounding_box()
         assert text["x"] - intro["x"] >= 8, "the introduction's text touches the screen's edge"

@@ -124,8 +124,9 @@ def test_printed_table1_mismatch_is_drawn_and_labelled():
     same model from our lattice's data beside it and the gap called a difference in the data."""
     s = W.explorer_state("printed Table 1", p=2, static=True, element=(1, 1))
     label = s.reference[0]
-    assert "ours" in label and "not the paper's" in label
-    assert s.mismatch == "same model, from the reference's data"
+    assert label.startswith("our vortex method")                # not the paper's, and the summary says so
+    assert "another computation than the printed Table 1" in s.summary
+    assert s.mismatch == "same model, reference's data"
     twin = dict(s.curves)[s.mismatch]
     # the explorer's build above already reported these data (once per data set); the model says it too
     lattice = aw.build_model(W.source_data(W.DEFAULT_SOURCE), 2, True)
@@ -435,11 +436,23 @@ def test_flutter_structure_states_the_wings_data():
         W.flutter_structure("glider")
 
 
-@pytest.mark.parametrize("source", ["printed Table 1", W.DEFAULT_SOURCE])
+def _phone_px(legend, fig) -> float:
+    """The legend's text height in CSS pixels where its live figure is shown PHONE_PANEL_PX wide."""
+    from aeroworkbook.ui.figures import PHONE_PANEL_PX
+
+    points = min(t.get_fontsize() for t in legend.get_texts())
+    return points * fig.dpi / 72 * PHONE_PANEL_PX / (fig.get_figwidth() * fig.dpi)
+
+
+@pytest.mark.parametrize("source", list(W.SOURCES))
 def test_the_explorers_legends_cover_no_curve(source):
     """The pole map's and the Bode plot's legends lie above their axes and under their titles, inside the
-    figure, whatever p and the element do to the curves; every entry has its mark (none left blank)."""
+    figure, whatever p and the element do to the curves; every entry has its mark (none left blank); and
+    their text is 10 px tall or more on a phone (issue 27: 7.9 px on the Bode plot, 9.6 px on the pole map).
+    Every source: each has its own reference's label, the printed Table 1 a fourth entry."""
     import matplotlib
+
+    from aeroworkbook.ui.figures import PHONE_LEGEND_PX
 
     matplotlib.use("Agg")
     box = W.explorer(source)
@@ -452,6 +465,7 @@ def test_the_explorers_legends_cover_no_curve(source):
         assert extent.y1 <= ax.title.get_window_extent().y0 + 1, f"the {legend} covers the title"
         assert fig.bbox.contains(extent.x0, extent.y0) and fig.bbox.contains(extent.x1, extent.y1), legend
         assert all(h.get_visible() for h in entry.legend_handles), f"a blank entry in the {legend}"
+        assert _phone_px(entry, fig) >= PHONE_LEGEND_PX, (legend, _phone_px(entry, fig))
 
 
 @pytest.mark.parametrize("system", list(W.FLUTTER_SYSTEMS))
@@ -469,6 +483,10 @@ def test_flutter_legends_cover_no_curve(system):
     for ax in (panels.ax_g, panels.ax_w):
         assert legend.y0 >= ax.get_window_extent().y1, "the V-g legend overlaps a diagram"
     assert fig_vg.bbox.contains(legend.x0, legend.y0) and fig_vg.bbox.contains(legend.x1, legend.y1)
+    from aeroworkbook.ui.figures import PHONE_LEGEND_PX
+
+    for legend, fig in ((panels.legend_g, fig_vg), (panels.legend_locus, fig_locus)):
+        assert _phone_px(legend, fig) >= PHONE_LEGEND_PX, _phone_px(legend, fig)
     box_locus = panels.ax_locus.get_legend().get_window_extent()
     points = panels.ax_locus.transData.transform(panels.locus.get_xydata())
     inside = ((points[:, 0] > box_locus.x0) & (points[:, 0] < box_locus.x1)

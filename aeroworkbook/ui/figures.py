@@ -15,7 +15,35 @@ from .flutter_state import FlutterState
 from .plotting import amplitude, phase
 from .state import ExplorerState, explorer_frame
 
-__all__ = ["ExplorerFigure", "draw_state", "OSCILLATORY", "FlutterFigure", "draw_flutter_state"]
+__all__ = ["ExplorerFigure", "draw_state", "OSCILLATORY", "FlutterFigure", "draw_flutter_state", "legend_points",
+           "PHONE_PANEL_PX", "PHONE_LEGEND_PX"]
+
+#: A live figure is shown at least this many CSS pixels wide (a phone of 390 px, the app's template:
+#: tests/test_app_product.py), and its legends' text is at least PHONE_LEGEND_PX tall there.
+PHONE_PANEL_PX = 360
+PHONE_LEGEND_PX = 10.0
+
+
+def _above_axes(ax, animated: bool) -> dict:
+    """Where a legend above `ax` starts: on a live figure (one column of axes) at the figure's left edge, for
+    the legends of `legend_points` (the space over the y tick labels is free); on a static one at the axes'."""
+    from matplotlib.transforms import blended_transform_factory
+
+    if not animated:
+        return dict(bbox_to_anchor=(0.0, 1.02))
+    return dict(bbox_to_anchor=(0.015, 1.02), bbox_transform=blended_transform_factory(ax.figure.transFigure,
+                                                                                        ax.transAxes))
+
+
+def legend_points(ax, animated: bool, static_points: float) -> float:
+    """The legends' font size in points: on a live (animated) figure, the size that is PHONE_LEGEND_PX
+    tall when the figure is shown PHONE_PANEL_PX wide (rounded up to a quarter point: 8.5 on a 420 px panel,
+    9.75 on a 480 px one); on a static figure, static_points."""
+    if not animated:
+        return static_points
+    fig = ax.figure
+    width_px = fig.get_figwidth() * fig.dpi
+    return float(np.ceil(4 * PHONE_LEGEND_PX * width_px / PHONE_PANEL_PX * 72 / fig.dpi) / 4)
 
 
 def _axes(name: str, value):
@@ -75,8 +103,10 @@ class ExplorerFigure:
         plotting.label_pole_axes(ax)
         _near_zero_readable(ax)
         # The legend above the axes, under the title: the poles move with p, and no corner stays free.
-        ax.set_title("poles $\\lambda$ of the model (eigenvalues of $F$)", pad=36)
-        self.pole_legend = ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.02), ncol=2, fontsize=8,
+        # pad: two rows of the legend under the title (on a live figure in larger type: `legend_points`)
+        ax.set_title("poles $\\lambda$ of the model (eigenvalues of $F$)", pad=40 if animated else 36)
+        self.pole_legend = ax.legend(loc="lower left", **_above_axes(ax, animated), ncol=2,
+                                     fontsize=legend_points(ax, animated, 8),
                                      borderaxespad=0.0, columnspacing=1.2, handlelength=1.6)
         for handle, text in zip(self.pole_legend.legend_handles, self.pole_legend.get_texts()):
             if text.get_text() == self.cloud.get_label():       # the cloud's dots, legible in the legend
@@ -136,14 +166,16 @@ class ExplorerFigure:
         self.ax_amp.set_ylabel("amplitude ratio [dB]" if frame.db else "amplitude ratio")
         i, j = state.element
         names = state.mode_names
-        self.ax_amp.set_title(f"$A_{{{i + 1}{j + 1}}}$: {names[i]} due to {names[j]}", pad=36)
+        # the live figure's legend, in larger type (`legend_points`), takes two rows of 9.75 points under it
+        self.ax_amp.set_title(f"$A_{{{i + 1}{j + 1}}}$: {names[i]} due to {names[j]}", pad=40 if self.animated else 36)
         labels = [(self.lines["0th order"][0], "0th order"), (self.lines["model"][0], "finite-state model")]
         if state.mismatch:
             labels.append((self.lines["mismatch"][0], state.mismatch))
         labels.append((self.ref_points[0], label))
         # Above the axes, under the title, as on the pole map: inside, no corner is free for every element.
         self.bode_legend = self.ax_amp.legend([_legend_key(line) for line, _ in labels], [text for _, text in labels],
-                                         loc="lower left", bbox_to_anchor=(0.0, 1.02), ncol=2, fontsize=7.5,
+                                         loc="lower left", **_above_axes(self.ax_amp, self.animated), ncol=2,
+                                         fontsize=legend_points(self.ax_amp, self.animated, 7.5),
                                          borderaxespad=0.0, columnspacing=1.0, handlelength=1.6)
 
     def background_key(self, fig=None):
@@ -301,7 +333,7 @@ class FlutterFigure:
             _set_limits(set_lim, content, wanted, self._keep_limits)
         self.ax_g.set_xlim(0, state.speeds[-1])
         self.ax_w.set_xlim(0, state.speeds[-1])
-        self.legend_locus = self.ax_locus.legend(loc="best", fontsize=8)
+        self.legend_locus = self.ax_locus.legend(loc="best", fontsize=legend_points(self.ax_locus, self.animated, 8))
         # placed over the loci at every draw ("best"), so drawn with them when they are animated
         self.legend_locus.set_animated(self.animated)
         m = state.pk.shape[1]
@@ -322,7 +354,9 @@ class FlutterFigure:
         self.legend_g = self.ax_g.legend(
             [self.pk_lines[0], self.ss_g, self.flutter_g, self.speed_lines[0]],
             [f"p-k, {state.reference}", "state equation", "flutter points", "speed $U$"],
-            loc="lower left", bbox_to_anchor=(0.0, 1.02), ncol=2, fontsize=8, borderaxespad=0.0,
+            loc="lower left", **_above_axes(self.ax_g, self.animated), ncol=2,
+            fontsize=legend_points(self.ax_g, self.animated, 8),
+            borderaxespad=0.0,
             columnspacing=1.2, handlelength=1.6, markerscale=1.0)
 
     def background_key(self):

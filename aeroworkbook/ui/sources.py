@@ -158,7 +158,7 @@ for _grid in example.GRIDS:
 # reference, with the same model from our lattice's data beside it.
 register(DataSource(
     name="printed Table 1", phrase="the printed Table 1", data=paper.table1,
-    reference=lambda: _lattice_reference(_REF, f"vortex method (ours, {_REF[0]} x {_REF[1]}; not the paper's)",
+    reference=lambda: _lattice_reference(_REF, f"our vortex method, {_REF[0]} x {_REF[1]}",
                                          with_data=True)))
 
 

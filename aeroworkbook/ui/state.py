@@ -318,7 +318,7 @@ def explorer_state(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = Fals
         both = state.model is not None and order_available(ref.data, p, static)
         q, s = (p, static) if both else (0, False)
         twin, _ = explorer_model(ref.data, q, s)
-        state.mismatch = f"{'same model' if q else '0th order'}, from the reference's data"
+        state.mismatch = f"{'same model' if q else '0th order'}, reference's data"
         state.curves.append((state.mismatch, twin.frequency_response(k)[:, i, j]))
         ours = state.model if both else build_model(data, 0)
         band = example.BANDS[0][0]
