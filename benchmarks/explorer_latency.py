@@ -308,22 +308,18 @@ def main():
         sys.exit("Chromium is not installed (Debian: apt-get install chromium)")
     from playwright.sync_api import sync_playwright
 
-    with tempfile.TemporaryDirectory() as tmp:
-        root = Path(tmp)
-        for name, source in CELLS.items():
-            (root / f"{name}.ipynb").write_text(notebook(source))
-        server = voila(root, environment(root), root)
-        results, startup, controls, app_times, lab_times = {}, {}, {}, [], []
-        try:
-            with sync_playwright() as p:
-                browser = launch(p)
+    with sync_playwright() as p:
+        browser = launch(p)
+        with tempfile.TemporaryDirectory() as tmp:
+            root = Path(tmp)
+            for name, source in CELLS.items():
+                (root / f"{name}.ipynb").write_text(notebook(source))
+            server = voila(root, environment(root), root)
+            results, startup, controls = {}, {}, {}
+            try:
                 for kind in ("explorer", "flutter"):
                     url = server.url(f"/voila/render/{kind}.ipynb")
                     startup[kind] = [start_up(browser, url), start_up(browser, url)]
-                if args.app:
-                    app_times = app_start_up(browser, args.app)
-                if args.lab:
-                    lab_times = lab_run_all(browser, args.lab)
                 for kind in ("explorer", "common"):
                     page = browser.new_page(viewport={"width": 1366, "height": 900})
                     page.add_init_script(PROBE)
@@ -332,9 +328,18 @@ def main():
                     page.close()
                 if args.controls:
                     controls = every_control(browser, server, args.controls)
-                browser.close()
-        finally:
-            server.stop()
+            finally:
+                server.stop()
+        report_voila(results, startup, controls)
+        # each with its own server, after the one above has stopped
+        if args.app:
+            report_app(app_start_up(browser, args.app))
+        if args.lab:
+            report_lab(lab_run_all(browser, args.lab))
+        browser.close()
+
+
+def report_voila(results, startup, controls) -> None:
     for kind, label in (("explorer", "explorer (ipympl, artists moved in place)"),
                         ("common", "common way (interact + inline PNG figure)")):
         t = sorted(results[kind])
@@ -345,19 +350,24 @@ def main():
     for kind, (first, again) in startup.items():
         print(f"start-up ({kind} notebook), navigation to both figures: {first / 1000:.1f} s the first time "
               f"(a fresh cache unless AEROWORKBOOK_CACHE is set), {again / 1000:.1f} s the second (warm cache)")
-    if app_times:
-        warm = sorted(app_times[1:])
-        print(f"start-up (the app, `bash workbook.sh app`, one preheated kernel), navigation to the first tab's "
-              f"figures: {app_times[0] / 1000:.1f} s opened as the server starts (a fresh cache)"
-              + (f", then {statistics.median(warm) / 1000:.1f} s (median of {len(warm)}; min {warm[0] / 1000:.1f}, "
-                 f"max {warm[-1] / 1000:.1f}) each {APP_REFILL_S} s after the last" if warm else ""))
-    if lab_times:
-        print(f"notebook 08 in JupyterLab, Run All to the explorer's figures: {lab_times[0]:.1f} s the first time "
-              "(a new kernel, a fresh cache)" + (", then " + ", ".join(f"{t:.1f}" for t in lab_times[1:])
-                                                 + " s (Restart Kernel and Run All, the cache warm)"
-                                                 if lab_times[1:] else ""))
     if controls:
         report_controls(controls)
+    sys.stdout.flush()
+
+
+def report_app(app_times) -> None:
+    warm = sorted(app_times[1:])
+    print(f"start-up (the app, `bash workbook.sh app`, one preheated kernel), navigation to the first tab's "
+          f"figures: {app_times[0] / 1000:.1f} s opened as the server starts (a fresh cache)"
+          + (f", then {statistics.median(warm) / 1000:.1f} s (median of {len(warm)}; min {warm[0] / 1000:.1f}, "
+             f"max {warm[-1] / 1000:.1f}) each {APP_REFILL_S} s after the last" if warm else ""), flush=True)
+
+
+def report_lab(lab_times) -> None:
+    print(f"notebook 08 in JupyterLab, Run All to the explorer's figures: {lab_times[0]:.1f} s the first time "
+          "(a new kernel, a fresh cache)" + (", then " + ", ".join(f"{t:.1f}" for t in lab_times[1:])
+                                             + " s (Restart Kernel and Run All, the cache warm)"
+                                             if lab_times[1:] else ""), flush=True)
 
 
 if __name__ == "__main__":

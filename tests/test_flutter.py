@@ -342,3 +342,24 @@ def test_pk_iteration_converges_in_few_roots_to_the_same_root(section):
             D = p**2 * section.M + section.K - section.nu * U**2 * A(p.imag / U)
             assert abs(np.linalg.det(D)) < 1e-8, (U, p)
     assert len(calls) / (2 * len(speeds)) < 6.5, len(calls) / (2 * len(speeds))
+
+
+def test_interpolated_A_of_k_has_an_array_form_with_the_same_values():
+    """`interpolate_A(...).many(k)` is A_of_k at each k at once (what the p-k iteration calls); it agrees with
+    the one-k form to round-off (the same formula; the array's logarithm may differ in the last bit)."""
+    k_grid = np.logspace(-3, 1, 40)
+    A = th.airfoil_A(k_grid, -0.4)
+    A_of_k = interpolate_A(k_grid, A)
+    ks = np.array([1e-4, 1e-3, 0.0123, 0.5, 2.0, 10.0, 30.0])
+    np.testing.assert_allclose(A_of_k.many(ks), np.stack([A_of_k(k) for k in ks]), rtol=1e-13, atol=0)
+
+
+def test_a_bad_array_form_of_A_of_k_is_refused_naming_it(section):
+    def A_of_k(k):
+        return section.theodorsen(k)
+    A_of_k.many = lambda ks: np.zeros((len(ks), 3, 3))
+    with pytest.raises(ValueError, match="A_of_k.many must return"):
+        section.pk_roots(1.0, A_of_k)
+    A_of_k.many = lambda ks: 1 / 0
+    with pytest.raises(ValueError, match="A_of_k.many raised ZeroDivisionError"):
+        section.flutter_pk(A_of_k)

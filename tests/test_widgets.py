@@ -814,20 +814,20 @@ def test_the_flutter_sweeps_give_the_numbers_of_the_locus_and_the_search():
     model = section.model(2, True)
     speeds = np.linspace(4.0 / 40, 4.0, 40)
     solves = []
-    real = flutter.ModalSystem.pk_roots
+    real = flutter._pk_many                        # every p-k solve, one speed or many at once
 
-    def counted(self, U, A):
-        solves.append(U)
-        return real(self, U, A)
+    def counted(system, Us, A, *args):
+        solves.extend(Us)
+        return real(system, Us, A, *args)
 
-    flutter.ModalSystem.pk_roots = counted
+    flutter._pk_many = counted
     try:
         U, locus, search = flutter.pk_sweep(structure, A_of_k, U_max=4.0, n_scan=40)
         n_sweep = len(solves)
         solves.clear()
         apart = structure.pk_locus(A_of_k, speeds), structure.flutter_pk(A_of_k, U_max=4.0, n_scan=40)
     finally:
-        flutter.ModalSystem.pk_roots = real
+        flutter._pk_many = real
     assert np.array_equal(U, speeds) and np.array_equal(locus, apart[0])
     assert search.found and (search.speed, search.frequency) == (apart[1].speed, apart[1].frequency)
     assert n_sweep <= len(solves) - 40

@@ -130,59 +130,30 @@ class ModalSystem(_Immutable):
         Mode j (the structure's j-th frequency) takes the root of j-th lowest frequency at its own k:
         taking the root nearest the last iterate instead lets a heavily damped branch lose every mode
         to its neighbour (both modes then return one root and the damped branch is never drawn).
+        A_of_k may carry `A_of_k.many`, the same function of an array of k ((n, m, m); `interpolate_A`
+        gives one): the iteration then costs one call a step for all modes and speeds.
         """
         U = _v.positive("U", U)
         _check_A_of_k(A_of_k)
         tol = _v.positive("tol", tol)
         max_iter = _v.integer("max_iter", max_iter, minimum=1)
-        Minv = np.linalg.inv(self.M)
-        w0 = np.sort(np.sqrt(np.abs(np.linalg.eigvals(Minv @ self.K).real)))
-
-        def p_squared(k):
-            return np.linalg.eigvals(-Minv @ (self.K - self.nu * U**2 * self._A(A_of_k, k)))
-
-        return np.array([_pk_mode(p_squared, U, rank, w, tol, max_iter) for rank, w in enumerate(w0)])
-
-    def _A(self, A_of_k, k: float) -> np.ndarray:
-        """A_of_k(k) as a finite m x m matrix, else an error naming A_of_k, k and what it returned."""
-        m = self.M.shape[0]
-        try:
-            value = A_of_k(k)
-        except (ArgumentTypeError, ArgumentValueError):
-            raise
-        except Exception as exc:  # the caller's function: say where its error came from
-            raise ArgumentValueError(f"A_of_k raised {type(exc).__name__} at k = {k:.6g}: {_v.show(str(exc), 200)}"
-                                     ) from exc
-        if isinstance(value, (str, bytes)) or value is None:
-            raise ArgumentTypeError(f"A_of_k must return a {m} x {m} matrix of numbers; at k = {k:.6g} it "
-                                    f"returned {_v.show(value)}")
-        try:
-            a = np.asarray(value)
-        except Exception:  # ragged
-            a = np.asarray(None)
-        if a.dtype.kind not in "biufc":
-            raise ArgumentTypeError(f"A_of_k must return a {m} x {m} matrix of numbers; at k = {k:.6g} it "
-                                    f"returned {_v.show(value)}")
-        if a.shape != (m, m):
-            raise ArgumentValueError(f"A_of_k must return a {m} x {m} matrix (the structure's modes); at "
-                                     f"k = {k:.6g} it returned shape {a.shape}")
-        if not np.all(np.isfinite(a)):
-            raise ArgumentValueError(f"A_of_k returned NaN or infinity at k = {k:.6g}: {_v.show(value)}")
-        return a
+        return _pk_many(self, np.array([U]), A_of_k, tol, max_iter)[0]
 
     def pk_locus(self, A_of_k, speeds) -> np.ndarray:
         """The p-k roots (len(speeds), m) at each speed, column j one mode followed from speed to speed.
 
         Each row holds the roots of `pk_roots`; where two frequencies cross, the columns are matched to
         the previous speed's roots (the nearest, one to one) so that a column stays one branch."""
-        return _followed([self.pk_roots(U, A_of_k) for U in _speeds(speeds)])
+        _check_A_of_k(A_of_k)
+        return _followed(list(_pk_many(self, _speeds(speeds), A_of_k)))
 
     def flutter_pk(self, A_of_k, U_max: float = 6.0, n_scan: int = 121) -> FlutterResult:
         """The lowest U where a p-k root's real part crosses zero (scan, then Brent's method); NoFlutter
         (found False, with the speeds searched) if none does below U_max."""
         _check_A_of_k(A_of_k)
         self._check_structure()
-        return _boundary(lambda U: self.pk_roots(U, A_of_k), U_max, n_scan, "p-k")
+        return _boundary(lambda U: self.pk_roots(U, A_of_k), U_max, n_scan, "p-k",
+                         scan=lambda Us: list(_pk_many(self, Us, A_of_k)))
 
     def state_space_roots(self, model, U: float) -> np.ndarray:
         """Eigenvalues (tau time) of the state equation (2) + (15) with the finite-state model."""
@@ -273,10 +244,10 @@ def pk_sweep(system: ModalSystem, A_of_k, U_max: float = 6.0, n_scan: int = 121)
         raise ArgumentTypeError(f"system must be a ModalSystem; got {_v.show(system)}")
     _check_A_of_k(A_of_k)
     _check_structure(system.M, system.K)
-    roots = _solved_once(lambda U: system.pk_roots(U, A_of_k))
-    result = _boundary(roots, U_max, n_scan, "p-k")
     speeds = _scan(U_max, n_scan)
-    return speeds, _followed([roots(U) for U in speeds]), result
+    scanned = list(_pk_many(system, speeds, A_of_k))
+    result = _boundary(lambda U: system.pk_roots(U, A_of_k), U_max, n_scan, "p-k", scan=lambda Us: scanned)
+    return speeds, _followed(scanned), result
 
 
 def state_space_sweep(system: ModalSystem, model, U_max: float = 6.0, n_scan: int = 121):
@@ -296,34 +267,103 @@ def state_space_sweep(system: ModalSystem, model, U_max: float = 6.0, n_scan: in
     return speeds, locus, result
 
 
-def _pk_mode(p_squared, U, rank, w, tol, max_iter):
-    """The fixed point p = (the rank-th lowest-frequency root at k = Im(p) / U), from p = j w;
-    p_squared(k): the m values of p^2 at k.
+def _pk_many(system, speeds, A_of_k, tol: float = 1e-10, max_iter: int = 200) -> np.ndarray:
+    """`system.pk_roots` at each of `speeds` (checked positive), (n, m): every speed and mode iterated at once."""
+    Minv = np.linalg.inv(system.M)
+    w0 = np.sort(np.sqrt(np.abs(np.linalg.eigvals(Minv @ system.K).real)))
+    m = w0.size
+    many = getattr(A_of_k, "many", None)
+
+    def A_at(k):
+        if many is None:
+            return np.stack([_A_one(A_of_k, kk, m) for kk in k])
+        return _A_many(many, k, m)
+
+    def p_squared(k, U):
+        return np.linalg.eigvals(-Minv @ (system.K - system.nu * (U**2)[:, None, None] * A_at(k)))
+
+    U = np.repeat(np.asarray(speeds, dtype=float), m)
+    rank, w = np.tile(np.arange(m), U.size // m), np.tile(w0, U.size // m)
+    return _pk_modes(p_squared, U, rank, w, tol, max_iter).reshape(-1, m)
+
+
+def _A_one(A_of_k, k: float, m: int) -> np.ndarray:
+    """A_of_k(k) as a finite m x m matrix, else an error naming A_of_k, k and what it returned."""
+    try:
+        value = A_of_k(k)
+    except (ArgumentTypeError, ArgumentValueError):
+        raise
+    except Exception as exc:  # the caller's function: say where its error came from
+        raise ArgumentValueError(f"A_of_k raised {type(exc).__name__} at k = {k:.6g}: {_v.show(str(exc), 200)}"
+                                 ) from exc
+    if isinstance(value, (str, bytes)) or value is None:
+        raise ArgumentTypeError(f"A_of_k must return a {m} x {m} matrix of numbers; at k = {k:.6g} it "
+                                f"returned {_v.show(value)}")
+    try:
+        a = np.asarray(value)
+    except Exception:  # ragged
+        a = np.asarray(None)
+    if a.dtype.kind not in "biufc":
+        raise ArgumentTypeError(f"A_of_k must return a {m} x {m} matrix of numbers; at k = {k:.6g} it "
+                                f"returned {_v.show(value)}")
+    if a.shape != (m, m):
+        raise ArgumentValueError(f"A_of_k must return a {m} x {m} matrix (the structure's modes); at "
+                                 f"k = {k:.6g} it returned shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ArgumentValueError(f"A_of_k returned NaN or infinity at k = {k:.6g}: {_v.show(value)}")
+    return a
+
+
+def _A_many(many, k, m: int) -> np.ndarray:
+    """many(k) for an array k: (len(k), m, m) finite numbers, else an error naming A_of_k.many."""
+    try:
+        a = np.asarray(many(k))
+    except (ArgumentTypeError, ArgumentValueError):
+        raise
+    except Exception as exc:
+        raise ArgumentValueError(f"A_of_k.many raised {type(exc).__name__}: {_v.show(str(exc), 200)}") from exc
+    if a.dtype.kind not in "biufc" or a.shape != (len(k), m, m) or not np.all(np.isfinite(a)):
+        raise ArgumentValueError(f"A_of_k.many must return {len(k)} finite {m} x {m} matrices for {len(k)} "
+                                 f"values of k; it returned {_v.show(a)}")
+    return a
+
+
+def _pk_modes(p_squared, U, rank, w, tol, max_iter):
+    """The fixed points p = (the rank-th lowest-frequency root at k = Im(p) / U), each from p = j w, for
+    arrays U, rank, w of one (speed, mode) pair each; p_squared(k, U): the m values of p^2 at each pair's
+    k and U, (len, m).
 
     Each step takes the root at the k of the last root (the p-k iteration); from the second step on, k is
     the secant's zero of Im(p(k)) / U - k where that is no more than MAX_SECANT times the plain step
-    (about 5 roots to 1e-10 instead of 12: the iteration's own steps shrink by a steady ratio)."""
-    def root(k):
-        cand = np.sqrt(p_squared(k).astype(complex))
-        cand = np.where(cand.imag < 0, -cand, cand)
-        return cand[np.lexsort((cand.real, cand.imag))][rank]
-
-    p = 1j * w
-    k = max(w, 1e-8) / U
-    k_last = step_last = None
+    (about 5 roots to 1e-10 instead of 12: the iteration's own steps shrink by a steady ratio).  A pair
+    that has converged is left as it is, so each pair's root is the one it would have alone."""
+    p = 1j * w.astype(complex)
+    k = np.maximum(w, 1e-8) / U
+    k_last, step_last = np.zeros_like(k), np.full_like(k, np.nan)
+    active = np.arange(U.size)
     for _ in range(max_iter):
-        new = root(k)
-        done = abs(new - p) < tol * max(1.0, abs(p))
-        p = new
-        if done:
+        if active.size == 0:
             break
-        step = max(abs(p.imag), 1e-8) / U - k            # the plain p-k step from k
-        k_next = k + step
-        if step_last is not None and step != step_last:
-            secant = k - step * (k - k_last) / (step - step_last)
-            if secant > 0 and abs(secant - k) <= MAX_SECANT * abs(step):
-                k_next = secant
-        k_last, step_last, k = k, step, k_next
+        cand = np.sqrt(p_squared(k[active], U[active]).astype(complex))
+        cand = np.where(cand.imag < 0, -cand, cand)
+        order = np.lexsort((cand.real, cand.imag), axis=-1)
+        new = np.take_along_axis(cand, order, axis=-1)[np.arange(active.size), rank[active]]
+        old = p[active]
+        done = np.abs(new - old) < tol * np.maximum(1.0, np.abs(old))
+        p[active] = new
+        go = active[~done]
+        if go.size == 0:
+            break
+        kg, new_go = k[go], p[go]
+        step = np.maximum(np.abs(new_go.imag), 1e-8) / U[go] - kg         # the plain p-k step from k
+        k_next = kg + step
+        with np.errstate(divide="ignore", invalid="ignore"):
+            secant = kg - step * (kg - k_last[go]) / (step - step_last[go])
+        take = ~np.isnan(step_last[go]) & (step != step_last[go]) & (secant > 0) & \
+            (np.abs(secant - kg) <= MAX_SECANT * np.abs(step))
+        k_next = np.where(take, secant, k_next)
+        k_last[go], step_last[go], k[go] = kg, step, k_next
+        active = go
     return p
 
 
@@ -374,11 +414,13 @@ def _growth(roots) -> float:
     return float(np.max(roots.real)) if roots.size else -np.inf
 
 
-def _boundary(roots_of_U, U_max, n_scan, method) -> FlutterResult:
+def _boundary(roots_of_U, U_max, n_scan, method, scan=None) -> FlutterResult:
+    """The lowest speed of the scan's first crossing of zero growth, refined by Brent's method; scan(Us): the
+    roots at all the scan's speeds at once (default: roots_of_U at each)."""
     Us = _scan(U_max, n_scan)
     U_max = float(Us[-1])
     searched = (float(Us[0]), float(U_max))
-    growth = np.array([_growth(roots_of_U(U)) for U in Us])
+    growth = np.array([_growth(r) for r in (scan(Us) if scan is not None else [roots_of_U(U) for U in Us])])
     if growth[0] >= 0:
         # unstable from the lowest speed on: there is no boundary to cross (not "no flutter")
         raise ArgumentValueError(f"the system is unstable already at U = {Us[0]:.3g} (largest growth rate "
@@ -426,4 +468,14 @@ def interpolate_A(k_grid, A):
         w = (lk - logk[n]) / (logk[n + 1] - logk[n])
         return (1 - w) * A[n] + w * A[n + 1]
 
+    def many(k):
+        # A_of_k at each of the array k, (len(k), m, m): what the p-k iteration calls for all its modes at once
+        lk = np.log(np.clip(np.asarray(k, dtype=float), k_grid[0], k_grid[-1]))
+        if k_grid.size == 1:
+            return np.repeat(A[:1], lk.size, axis=0)
+        n = np.clip(np.searchsorted(logk, lk, side="right") - 1, 0, k_grid.size - 2)
+        w = ((lk - logk[n]) / (logk[n + 1] - logk[n]))[:, None, None]
+        return (1 - w) * A[n] + w * A[n + 1]
+
+    A_of_k.many = many
     return A_of_k

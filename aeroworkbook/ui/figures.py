@@ -35,6 +35,18 @@ def _above_axes(ax, animated: bool) -> dict:
                                                                                         ax.transAxes))
 
 
+#: The pad (points) between the axes and the title over a legend of two rows (`_legend_above`): on a live
+#: figure the legend is in the larger type of `legend_points`.
+TITLE_PAD = {False: 36, True: 40}
+
+
+def _legend_above(ax, animated: bool, static_points: float, *handles_labels, **style):
+    """A legend of two columns above `ax`, under its title (`TITLE_PAD`), where no curve can be: from the
+    axes' left on a static figure, from the figure's edge in `legend_points` type on a live one."""
+    return ax.legend(*handles_labels, loc="lower left", ncol=2, borderaxespad=0.0, handlelength=1.6,
+                     fontsize=legend_points(ax, animated, static_points), **_above_axes(ax, animated), **style)
+
+
 def legend_points(ax, animated: bool, static_points: float) -> float:
     """The legends' font size in points: on a live (animated) figure, the size that is PHONE_LEGEND_PX
     tall when the figure is shown PHONE_PANEL_PX wide (rounded up to a quarter point: 8.5 on a 420 px panel,
@@ -103,11 +115,8 @@ class ExplorerFigure:
         plotting.label_pole_axes(ax)
         _near_zero_readable(ax)
         # The legend above the axes, under the title: the poles move with p, and no corner stays free.
-        # pad: two rows of the legend under the title (on a live figure in larger type: `legend_points`)
-        ax.set_title("poles $\\lambda$ of the model (eigenvalues of $F$)", pad=40 if animated else 36)
-        self.pole_legend = ax.legend(loc="lower left", **_above_axes(ax, animated), ncol=2,
-                                     fontsize=legend_points(ax, animated, 8),
-                                     borderaxespad=0.0, columnspacing=1.2, handlelength=1.6)
+        ax.set_title("poles $\\lambda$ of the model (eigenvalues of $F$)", pad=TITLE_PAD[animated])
+        self.pole_legend = _legend_above(ax, animated, 8, columnspacing=1.2)
         for handle, text in zip(self.pole_legend.legend_handles, self.pole_legend.get_texts()):
             if text.get_text() == self.cloud.get_label():       # the cloud's dots, legible in the legend
                 handle.set_markersize(6)
@@ -166,17 +175,14 @@ class ExplorerFigure:
         self.ax_amp.set_ylabel("amplitude ratio [dB]" if frame.db else "amplitude ratio")
         i, j = state.element
         names = state.mode_names
-        # the live figure's legend, in larger type (`legend_points`), takes two rows of 9.75 points under it
-        self.ax_amp.set_title(f"$A_{{{i + 1}{j + 1}}}$: {names[i]} due to {names[j]}", pad=40 if self.animated else 36)
+        self.ax_amp.set_title(f"$A_{{{i + 1}{j + 1}}}$: {names[i]} due to {names[j]}", pad=TITLE_PAD[self.animated])
         labels = [(self.lines["0th order"][0], "0th order"), (self.lines["model"][0], "finite-state model")]
         if state.mismatch:
             labels.append((self.lines["mismatch"][0], state.mismatch))
         labels.append((self.ref_points[0], label))
         # Above the axes, under the title, as on the pole map: inside, no corner is free for every element.
-        self.bode_legend = self.ax_amp.legend([_legend_key(line) for line, _ in labels], [text for _, text in labels],
-                                         loc="lower left", **_above_axes(self.ax_amp, self.animated), ncol=2,
-                                         fontsize=legend_points(self.ax_amp, self.animated, 7.5),
-                                         borderaxespad=0.0, columnspacing=1.0, handlelength=1.6)
+        self.bode_legend = _legend_above(self.ax_amp, self.animated, 7.5, [_legend_key(line) for line, _ in labels],
+                                         [text for _, text in labels], columnspacing=1.0)
 
     def background_key(self, fig=None):
         """What `fig` (None: both) shows under the animated artists: the pole map alone, its limits (the same
@@ -351,13 +357,10 @@ class FlutterFigure:
         self.flutter_w.set_data([fp.speed for fp in points], [fp.frequency for fp in points])
         # Above the axes, so that it covers no curve whatever the structure; the state equation's model
         # is the one the controls and the summary name.
-        self.legend_g = self.ax_g.legend(
-            [self.pk_lines[0], self.ss_g, self.flutter_g, self.speed_lines[0]],
-            [f"p-k, {state.reference}", "state equation", "flutter points", "speed $U$"],
-            loc="lower left", **_above_axes(self.ax_g, self.animated), ncol=2,
-            fontsize=legend_points(self.ax_g, self.animated, 8),
-            borderaxespad=0.0,
-            columnspacing=1.2, handlelength=1.6, markerscale=1.0)
+        self.legend_g = _legend_above(self.ax_g, self.animated, 8,
+                                      [self.pk_lines[0], self.ss_g, self.flutter_g, self.speed_lines[0]],
+                                      [f"p-k, {state.reference}", "state equation", "flutter points", "speed $U$"],
+                                      columnspacing=1.2, markerscale=1.0)
 
     def background_key(self):
         """What the figures show under the animated artists: the system (its reference in the V-g legend)
@@ -366,7 +369,9 @@ class FlutterFigure:
                 tuple(ax.get_xlim() + ax.get_ylim() for ax in (self.ax_locus, self.ax_g, self.ax_w)))
 
     def draw_layer(self, fig) -> None:
-        """Draw the loci (animated in a live figure): they change with the structure and the model, not with U."""
+        """Draw the loci (animated in a live figure; they change with the structure and the model, not with U)."""
+        if self.legend_locus is not None and self.legend_locus.figure is fig:
+            _place_clear(self.legend_locus, self.ax_locus, (self.locus, self.now, self.now_pk))
         for artist in self.layer + [self.legend_locus]:
             if artist is not None and artist.figure is fig and artist.get_visible():
                 fig.draw_artist(artist)
@@ -375,6 +380,39 @@ class FlutterFigure:
         for artist in self.dynamic:
             if artist.figure is fig:
                 fig.draw_artist(artist)
+
+
+#: Where a legend may go inside its axes, in the order matplotlib's "best" tries them: (vertical, horizontal).
+_PLACES = {"upper right": ("upper", "right"), "upper left": ("upper", "left"), "lower left": ("lower", "left"),
+           "lower right": ("lower", "right"), "center left": ("center", "left"), "center right": ("center", "right"),
+           "lower center": ("lower", "center"), "upper center": ("upper", "center"), "center": ("center", "center")}
+
+
+def _place_clear(legend, ax, lines) -> None:
+    """Put `legend` where it covers the fewest points of `lines` (`_clearest_place`)."""
+    points = np.concatenate([line.get_xydata().reshape(-1, 2) for line in lines])
+    legend.set_loc(_clearest_place(ax, legend, ax.transData.transform(points)))
+
+
+def _clearest_place(ax, legend, points) -> str:
+    """The place of `_PLACES` where `legend` inside `ax` covers the fewest of `points` (display pixels, n x 2),
+    the first on a tie: matplotlib's "best" over those places, without its test against every line segment,
+    which took 29 ms of each draw of the flutter explorer's root locus."""
+    renderer = ax.figure.canvas.get_renderer()
+    box, frame = legend.get_window_extent(renderer), ax.get_window_extent(renderer)
+    pad = legend.borderaxespad * legend.prop.get_size_in_points() * ax.figure.dpi / 72
+    x0 = {"left": frame.x0 + pad, "center": frame.x0 + (frame.width - box.width) / 2,
+          "right": frame.x1 - pad - box.width}
+    y0 = {"lower": frame.y0 + pad, "center": frame.y0 + (frame.height - box.height) / 2,
+          "upper": frame.y1 - pad - box.height}
+    x, y = np.asarray(points, dtype=float).reshape(-1, 2).T
+
+    def covered(place):
+        vertical, horizontal = _PLACES[place]
+        left, bottom = x0[horizontal], y0[vertical]
+        return int(np.count_nonzero((x >= left) & (x <= left + box.width) & (y >= bottom) & (y <= bottom + box.height)))
+
+    return min(_PLACES, key=covered)
 
 
 def _state_space_damping(state: FlutterState):
