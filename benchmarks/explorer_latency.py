@@ -222,8 +222,8 @@ def app_start_up(browser, uses: int) -> list:
 
 def lab_run_all(browser, runs: int) -> list:
     """Notebook 08 in JupyterLab (a copy, a fresh cache): seconds from "Run All Cells" to the explorer's two
-    canvases drawn, the first time (cold: a new kernel, the lattice computed) and `runs` more times after
-    "Restart Kernel and Run All Cells" (warm: a new kernel, the cache filled)."""
+    canvases drawn, the first time (cold: the kernel started with the notebook, the lattice computed) and
+    `runs` more times on a restarted, idle kernel (warm: nothing imported yet, the cache filled)."""
     import re
     import shutil
 
@@ -247,13 +247,13 @@ def lab_run_all(browser, runs: int) -> list:
                                    " .jp-Toolbar-kernelStatus')", timeout=60_000)
             page.wait_for_timeout(3000)
             for n in range(runs + 1):
-                if n == 0:
-                    page.get_by_role("menuitem", name=re.compile(r"^Run$")).click()
-                    item = page.get_by_role("menuitem", name=re.compile(r"^Run All Cells"))
-                else:
+                if n > 0:                       # a new kernel, idle, as when a reader opens the notebook
                     page.get_by_role("menuitem", name=re.compile(r"^Kernel$")).click()
-                    page.get_by_role("menuitem", name=re.compile(r"^Restart Kernel and Run All Cells")).click()
-                    item = page.locator(".jp-Dialog .jp-mod-accept")
+                    page.get_by_role("menuitem", name=re.compile(r"^Restart Kernel…|^Restart Kernel\.\.\.")).click()
+                    page.locator(".jp-Dialog .jp-mod-accept").click()
+                    page.wait_for_timeout(8000)
+                page.get_by_role("menuitem", name=re.compile(r"^Run$")).click()
+                item = page.get_by_role("menuitem", name=re.compile(r"^Run All Cells"))
                 page.evaluate("() => { window.__aw.draws = []; }")
                 item.click()
                 t0 = page.evaluate("() => performance.now()")
@@ -364,10 +364,10 @@ def report_app(app_times) -> None:
 
 
 def report_lab(lab_times) -> None:
+    warm = ", ".join(f"{t:.1f}" for t in lab_times[1:])
     print(f"notebook 08 in JupyterLab, Run All to the explorer's figures: {lab_times[0]:.1f} s the first time "
-          "(a new kernel, a fresh cache)" + (", then " + ", ".join(f"{t:.1f}" for t in lab_times[1:])
-                                             + " s (Restart Kernel and Run All, the cache warm)"
-                                             if lab_times[1:] else ""), flush=True)
+          "(the kernel started with the notebook, a fresh cache)"
+          + (f", then {warm} s (a restarted kernel, the cache warm)" if warm else ""), flush=True)
 
 
 if __name__ == "__main__":

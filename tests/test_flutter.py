@@ -93,7 +93,7 @@ def test_example_structure_keeps_the_mass_couplings_of_eq_3():
 def test_wing_flutters_lower_with_the_full_mass_matrix():
     """Issue 25: with the couplings of Eq. (3) the p-k flutter speed on the lattice's A(k) is 3.106, 4.8 %
     below 3.263 with the diagonal alone (notebook 10 prints both to three decimals, so |error| <= 5e-4 from
-    the rounding; the bisection is converged to 1e-12 relative).  The explorer's wing is this structure."""
+    the rounding; the search is converged to 1e-12 relative).  The explorer's wing is this structure."""
     wing = aw.example.structure()
     diagonal = aw.example.STRUCTURE.modal_system(np.diag(np.diag(wing.M)))
     k_grid = np.logspace(-3, 1.5, 200)

@@ -238,9 +238,11 @@ class Blitter:
     instead of drawing the whole figure again.
     """
 
-    #: How many backgrounds each figure keeps: one is 420 x 390 x 4 bytes (0.66 MB; 2.6 MB on a screen of
-    #: device pixel ratio 2), so the four live figures of the app keep at most 21 MB (84 MB).
-    BACKGROUNDS = 8
+    #: How many backgrounds each figure keeps: one element more than a 3 x 3 matrix has, so that a reader
+    #: going through the elements in turn finds each one kept (with 8, each was drawn anew every time).  One
+    #: is 420 x 390 x 4 bytes (0.66 MB; 2.6 MB on a screen of device pixel ratio 2), so the four live figures
+    #: of the app keep at most 28 MB (112 MB).
+    BACKGROUNDS = 10
 
     def __init__(self, fig, draw_dynamic, key=None, draw_layer=None):
         from matplotlib.figure import Figure

@@ -26,8 +26,8 @@ __all__ = ["FlutterSystem", "FLUTTER_SYSTEMS", "DEFAULT_SYSTEM", "flutter_system
 #: so that a whole V-g diagram takes a fraction of a second); the wing's vortex method likewise.
 THEODORSEN_K = np.logspace(-4, 2, 600)
 WING_K = np.logspace(-3, 1.5, 200)
-#: The most speeds a locus is computed at: a figure a few hundred pixels wide shows no more, and each speed
-#: costs an eigenvalue problem and a p-k iteration (about 20 to 40 ms), so 1000 take tens of seconds.
+#: The most speeds a locus is computed at: a figure a few hundred pixels wide shows no more (1000 speeds take
+#: 0.4 s for the section and 0.6 s for the wing here: an eigenvalue problem and a p-k iteration each).
 N_SPEEDS_MAX = 1000
 #: The highest order a system's p slider may reach: in double precision the section's exact Hankel matrix
 #: is singular beyond about p = 8 (p = 10 already gives a 6th-order model), so a larger range shows nothing new.
