@@ -357,9 +357,52 @@ def test_interpolated_A_of_k_has_an_array_form_with_the_same_values():
 def test_a_bad_array_form_of_A_of_k_is_refused_naming_it(section):
     def A_of_k(k):
         return section.theodorsen(k)
-    A_of_k.many = lambda ks: np.zeros((len(ks), 3, 3))
+
+    def own(many):                       # an array form is this function's own when it says so
+        many.scalar = A_of_k
+        return many
+    A_of_k.many = own(lambda ks: np.zeros((len(ks), 3, 3)))
     with pytest.raises(ValueError, match="A_of_k.many must return"):
         section.pk_roots(1.0, A_of_k)
-    A_of_k.many = lambda ks: 1 / 0
+    A_of_k.many = own(lambda ks: 1 / 0)
     with pytest.raises(ValueError, match="A_of_k.many raised ZeroDivisionError"):
         section.flutter_pk(A_of_k)
+    A_of_k.many = lambda ks: 1 / 0       # not its own (no .scalar): the one-k form is called
+    np.testing.assert_array_equal(section.pk_roots(1.0, A_of_k), section.pk_roots(1.0, section.theodorsen))
+
+
+def test_a_wrapped_A_of_k_is_not_taken_for_the_function_it_wraps(section):
+    """functools.wraps copies the wrapped function's attributes, `many` among them: the p-k iteration must
+    call the wrapper, not the array form of what it wraps (it returned the unscaled flutter speed)."""
+    import functools
+
+    k = np.logspace(-4, 2, 600)
+    A = interpolate_A(k, th.airfoil_A(k, section.a))
+
+    @functools.wraps(A)
+    def doubled(kk):
+        return 2.0 * A(kk)
+    assert section.flutter_pk(doubled).speed == pytest.approx(section.flutter_pk(lambda kk: 2.0 * A(kk)).speed,
+                                                              rel=1e-9)
+    assert section.flutter_pk(doubled).speed < 0.8 * section.flutter_pk(A).speed
+
+
+def test_a_slowly_contracting_p_k_iteration_still_reaches_its_fixed_point():
+    """At a = -0.55, mu = 5, omega ratio 0.3 and U = 3 (the explorer's slider ends) the plain iteration
+    contracts by a ratio near 1; the secant step, clipped to MAX_SECANT plain steps, reaches the fixed point
+    within max_iter (the rejected step left 200 plain steps and an error of 5e-5)."""
+    spec = aw.widgets.FLUTTER_SYSTEMS["section"]
+    system, A = spec.structure(5.0, 0.3, -0.55), spec.reference(-0.55)
+    roots = system.pk_roots(3.0, A)
+    np.testing.assert_allclose(roots, system.pk_roots(3.0, A, max_iter=5000), rtol=1e-9)
+    for p in roots:
+        D = p**2 * system.M + system.K - system.nu * 3.0**2 * A(p.imag / 3.0)
+        assert abs(np.linalg.det(D)) < 1e-8, p
+
+
+def test_speeds_too_large_for_nu_U2_and_no_speeds(section):
+    with pytest.raises(ValueError, match="U: nu U"):
+        section.pk_roots(1e155, section.theodorsen)
+    with pytest.raises(ValueError, match="U: nu U"):
+        section.flutter_pk(U_max=1e300, n_scan=10)
+    assert section.pk_locus(section.theodorsen, []).shape == (0, 2)

@@ -130,8 +130,9 @@ class ModalSystem(_Immutable):
         Mode j (the structure's j-th frequency) takes the root of j-th lowest frequency at its own k:
         taking the root nearest the last iterate instead lets a heavily damped branch lose every mode
         to its neighbour (both modes then return one root and the damped branch is never drawn).
-        A_of_k may carry `A_of_k.many`, the same function of an array of k ((n, m, m); `interpolate_A`
-        gives one): the iteration then costs one call a step for all modes and speeds.
+        A_of_k may carry `A_of_k.many`, the same function of an array of k ((n, m, m), with
+        `A_of_k.many.scalar = A_of_k`; `interpolate_A` gives one): the iteration then costs one call a
+        step for all modes and speeds.
         """
         U = _v.positive("U", U)
         _check_A_of_k(A_of_k)
@@ -145,7 +146,8 @@ class ModalSystem(_Immutable):
         Each row holds the roots of `pk_roots`; where two frequencies cross, the columns are matched to
         the previous speed's roots (the nearest, one to one) so that a column stays one branch."""
         _check_A_of_k(A_of_k)
-        return _followed(list(_pk_many(self, _speeds(speeds), A_of_k)))
+        roots = _pk_many(self, _speeds(speeds), A_of_k)
+        return _followed(list(roots)) if len(roots) else roots
 
     def flutter_pk(self, A_of_k, U_max: float = 6.0, n_scan: int = 121) -> FlutterResult:
         """The lowest U where a p-k root's real part crosses zero (scan, then Brent's method); NoFlutter
@@ -273,6 +275,8 @@ def _pk_many(system, speeds, A_of_k, tol: float = 1e-10, max_iter: int = 200) ->
     w0 = np.sort(np.sqrt(np.abs(np.linalg.eigvals(Minv @ system.K).real)))
     m = w0.size
     many = getattr(A_of_k, "many", None)
+    if getattr(many, "scalar", None) is not A_of_k:
+        many = None          # not this function's own (functools.wraps copies a wrapped function's .many)
 
     def A_at(k):
         if many is None:
@@ -282,9 +286,22 @@ def _pk_many(system, speeds, A_of_k, tol: float = 1e-10, max_iter: int = 200) ->
     def p_squared(k, U):
         return np.linalg.eigvals(-Minv @ (system.K - system.nu * (U**2)[:, None, None] * A_at(k)))
 
-    U = np.repeat(np.asarray(speeds, dtype=float), m)
-    rank, w = np.tile(np.arange(m), U.size // m), np.tile(w0, U.size // m)
-    return _pk_modes(p_squared, U, rank, w, tol, max_iter).reshape(-1, m)
+    speeds = np.asarray(speeds, dtype=float)
+    with np.errstate(over="ignore"):
+        scale = system.nu * speeds**2
+    if not np.all(np.isfinite(scale)):
+        raise ArgumentValueError(f"U: nu U^2 overflows at U = {speeds[~np.isfinite(scale)][0]:.3g}; give speeds "
+                                 "of a size the aerodynamic matrix can be scaled by")
+    out = np.empty((speeds.size, m), complex)
+    for start in range(0, speeds.size, PK_CHUNK):      # memory bounded however many speeds
+        U = np.repeat(speeds[start:start + PK_CHUNK], m)
+        rank, w = np.tile(np.arange(m), U.size // m), np.tile(w0, U.size // m)
+        out[start:start + PK_CHUNK] = _pk_modes(p_squared, U, rank, w, tol, max_iter).reshape(-1, m)
+    return out
+
+
+#: Speeds iterated at once by the p-k solution (a few hundred kB of work arrays for the wing's three modes).
+PK_CHUNK = 1024
 
 
 def _A_one(A_of_k, k: float, m: int) -> np.ndarray:
@@ -334,7 +351,7 @@ def _pk_modes(p_squared, U, rank, w, tol, max_iter):
     k and U, (len, m).
 
     Each step takes the root at the k of the last root (the p-k iteration); from the second step on, k is
-    the secant's zero of Im(p(k)) / U - k where that is no more than MAX_SECANT times the plain step
+    the secant's zero of Im(p(k)) / U - k, or MAX_SECANT plain steps towards it where it is farther
     (about 5 roots to 1e-10 instead of 12: the iteration's own steps shrink by a steady ratio).  A pair
     that has converged is left as it is, so each pair's root is the one it would have alone."""
     p = 1j * w.astype(complex)
@@ -359,15 +376,16 @@ def _pk_modes(p_squared, U, rank, w, tol, max_iter):
         k_next = kg + step
         with np.errstate(divide="ignore", invalid="ignore"):
             secant = kg - step * (kg - k_last[go]) / (step - step_last[go])
-        take = ~np.isnan(step_last[go]) & (step != step_last[go]) & (secant > 0) & \
-            (np.abs(secant - kg) <= MAX_SECANT * np.abs(step))
+        # at most MAX_SECANT plain steps: a slowly contracting iteration (ratio near 1) gets that many at once
+        secant = kg + np.clip(secant - kg, -MAX_SECANT * np.abs(step), MAX_SECANT * np.abs(step))
+        take = ~np.isnan(step_last[go]) & (step != step_last[go]) & (secant > 0)
         k_next = np.where(take, secant, k_next)
         k_last[go], step_last[go], k[go] = kg, step, k_next
         active = go
     return p
 
 
-#: The longest secant step `_pk_mode` takes, in plain p-k steps (a longer one would leave the branch).
+#: The longest secant step `_pk_modes` takes, in plain p-k steps (a longer one could leave the branch).
 MAX_SECANT = 10.0
 
 
@@ -470,12 +488,12 @@ def interpolate_A(k_grid, A):
 
     def many(k):
         # A_of_k at each of the array k, (len(k), m, m): what the p-k iteration calls for all its modes at once
-        lk = np.log(np.clip(np.asarray(k, dtype=float), k_grid[0], k_grid[-1]))
+        lk = np.log(np.clip(np.atleast_1d(np.asarray(k, dtype=float)), k_grid[0], k_grid[-1]))
         if k_grid.size == 1:
             return np.repeat(A[:1], lk.size, axis=0)
         n = np.clip(np.searchsorted(logk, lk, side="right") - 1, 0, k_grid.size - 2)
         w = ((lk - logk[n]) / (logk[n + 1] - logk[n]))[:, None, None]
         return (1 - w) * A[n] + w * A[n + 1]
 
-    A_of_k.many = many
+    A_of_k.many, many.scalar = many, A_of_k
     return A_of_k
