@@ -19,7 +19,8 @@ drawn anew, side by side with that explorer's own slider (issue 27's goal: every
 the slider); and the start-up, from the page's navigation to both canvases drawn, once with the
 server just started and once more (its cache warm).  Last, the app as `bash workbook.sh app` serves it
 (its voila.json keeps one kernel running the app ahead of the next reader): the first page opened as the
-server starts, with a fresh cache, then `--app` more, each a while after the one before.
+server starts, with a fresh cache, then `--app` more, each a while after the one before; and notebook 08 in
+JupyterLab, from Run All to the explorer's figures, with the moments its cell and the last cell have run.
 Needs Debian's chromium and Python playwright.
 """
 
@@ -220,6 +221,18 @@ def app_start_up(browser, uses: int) -> list:
     return times
 
 
+#: In JupyterLab: when each code cell's prompt gets its number (the cell has run), as [time, numbered cells].
+PROMPTS = """
+window.__cells = [];
+new MutationObserver(() => {
+    const done = Array.from(document.querySelectorAll('.jp-CodeCell .jp-InputPrompt'))
+        .filter(p => /\\d/.test(p.textContent)).length;
+    const last = window.__cells[window.__cells.length - 1];
+    if (!last || last[1] !== done) window.__cells.push([performance.now(), done]);
+}).observe(document, {childList: true, subtree: true, characterData: true});
+"""
+
+
 def lab_run_all(browser, runs: int) -> list:
     """Notebook 08 in JupyterLab (a copy, a fresh cache): seconds from "Run All Cells" to the explorer's two
     canvases drawn, the first time (cold: the kernel started with the notebook, the lattice computed) and
@@ -237,6 +250,7 @@ def lab_run_all(browser, runs: int) -> list:
         try:
             page = browser.new_page(viewport={"width": 1400, "height": 1000})
             page.add_init_script(PROBE)
+            page.add_init_script(PROMPTS)
             page.goto(server.url("/lab/tree/08-explorer.ipynb") + "&reset", timeout=300_000)
             page.wait_for_selector(".jp-Notebook", timeout=120_000)
             try:                                # a cold start may ask for a kernel: take the default
@@ -254,7 +268,7 @@ def lab_run_all(browser, runs: int) -> list:
                     page.wait_for_timeout(8000)
                 page.get_by_role("menuitem", name=re.compile(r"^Run$")).click()
                 item = page.get_by_role("menuitem", name=re.compile(r"^Run All Cells"))
-                page.evaluate("() => { window.__aw.draws = []; }")
+                page.evaluate("() => { window.__aw.draws = []; window.__cells = []; }")
                 item.click()
                 t0 = page.evaluate("() => performance.now()")
                 # the explorer's canvases: the first two of the page's live figures, drawn after the click
@@ -262,8 +276,11 @@ def lab_run_all(browser, runs: int) -> list:
                                        f" && d[0] > {t0}))", timeout=300_000)
                 t = page.evaluate(f"() => Math.max(...[0, 1].map(i => Math.min(...window.__aw.draws"
                                   f".filter(d => d[1] === i && d[0] > {t0}).map(d => d[0]))))")
-                times.append((t - t0) / 1000)
                 page.wait_for_timeout(5000)      # the rest of the notebook runs on
+                # the explorer is notebook 08's second code cell; the last numbered cell ends the run
+                cells = page.evaluate("() => window.__cells")
+                ran = [c[0] for c in cells if c[0] > t0 and c[1] >= 2][:1] + [max(c[0] for c in cells)]
+                times.append(((t - t0) / 1000, *((c - t0) / 1000 for c in ran)))
             page.close()
         finally:
             server.stop()
@@ -364,10 +381,14 @@ def report_app(app_times) -> None:
 
 
 def report_lab(lab_times) -> None:
-    warm = ", ".join(f"{t:.1f}" for t in lab_times[1:])
-    print(f"notebook 08 in JupyterLab, Run All to the explorer's figures: {lab_times[0]:.1f} s the first time "
-          "(the kernel started with the notebook, a fresh cache)"
-          + (f", then {warm} s (a restarted kernel, the cache warm)" if warm else ""), flush=True)
+    """lab_times: (figures, explorer's cell run, last cell run) in seconds from Run All, for each run."""
+    def run(t):
+        return f"{t[0]:.1f} s (its cell had run at {t[1]:.1f} s, the last cell at {t[2]:.1f} s)"
+    print("notebook 08 in JupyterLab, Run All to the explorer's figures: " + run(lab_times[0])
+          + " the first time (the kernel started with the notebook, a fresh cache)"
+          + "".join(f"; then {run(t)} on a restarted kernel, the cache warm" for t in lab_times[1:]), flush=True)
+    print("  (ipympl draws a canvas when the page asks; the page's first requests wait in the kernel's queue behind "
+          "every cell Run All has sent)", flush=True)
 
 
 if __name__ == "__main__":
