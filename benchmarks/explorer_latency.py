@@ -28,14 +28,17 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
+import shutil
 import statistics
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
-from browser_support import CHROMIUM, environment, launch, voila  # noqa: E402
+from browser_support import CHROMIUM, ROOT, app, environment, jupyterlab, launch, voila  # noqa: E402
 
 CELLS = {
     "explorer": "import aeroworkbook as aw\n\naw.widgets.explorer()",
@@ -203,10 +206,6 @@ def app_start_up(browser, uses: int) -> list:
     """The app as `bash workbook.sh app` serves it (voila.json: one preheated kernel), with a fresh cache:
     the first page opened as soon as the server answers (its kernel still running the app), then `uses` more,
     each APP_REFILL_S after the one before."""
-    import time
-
-    from browser_support import app
-
     with tempfile.TemporaryDirectory() as tmp:
         env = environment(Path(tmp))
         env["AEROWORKBOOK_CACHE"] = str(Path(tmp) / "cache")
@@ -237,11 +236,6 @@ def lab_run_all(browser, runs: int) -> list:
     """Notebook 08 in JupyterLab (a copy, a fresh cache): seconds from "Run All Cells" to the explorer's two
     canvases drawn, the first time (cold: the kernel started with the notebook, the lattice computed) and
     `runs` more times on a restarted, idle kernel (warm: nothing imported yet, the cache filled)."""
-    import re
-    import shutil
-
-    from browser_support import ROOT, jupyterlab
-
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
         shutil.copytree(ROOT / "notebooks", root / "notebooks")
