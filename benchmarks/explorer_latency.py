@@ -18,9 +18,9 @@ between two values), from the input event (a key, a click, a dropdown's change) 
 drawn anew, side by side with that explorer's own slider (issue 27's goal: every control within 2x
 the slider); and the start-up, from the page's navigation to both canvases drawn, once with the
 server just started and once more (its cache warm).  Last, the app as `bash workbook.sh app` serves it
-(its voila.json keeps one kernel running the app ahead of the next reader): the first page opened as the
-server starts, with a fresh cache, then `--app` more, each a while after the one before; and notebook 08 in
-JupyterLab, from Run All to the explorer's figures, with the moments its cell and the last cell have run.
+(with its voila.json): the first page opened as the server starts, with a fresh cache, then `--app`
+more, each a while after the one before; and notebook 08 in JupyterLab, from Run All to the explorer's
+figures, with the moments its cell and the last cell have run.
 Needs Debian's chromium and Python playwright.
 """
 
@@ -197,13 +197,13 @@ def start_up(browser, url: str) -> float:
     return t
 
 
-#: Seconds between two visits of the app: Voila starts the next kernel 1 s after a page takes the preheated
-#: one, and that kernel runs the app (about 5 s here; a busy machine takes longer) before the next reader comes.
+#: Seconds between two visits of the app (with Voila's preheated kernel, as voila.json may set, the next kernel
+#: runs the app in that time, about 5 s here, before the next reader comes).
 APP_REFILL_S = 30
 
 
 def app_start_up(browser, uses: int) -> list:
-    """The app as `bash workbook.sh app` serves it (voila.json: one preheated kernel), with a fresh cache:
+    """The app as `bash workbook.sh app` serves it (with its voila.json), with a fresh cache:
     the first page opened as soon as the server answers (its kernel still running the app), then `uses` more,
     each APP_REFILL_S after the one before."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -368,7 +368,7 @@ def report_voila(results, startup, controls) -> None:
 
 def report_app(app_times) -> None:
     warm = sorted(app_times[1:])
-    print(f"start-up (the app, `bash workbook.sh app`, one preheated kernel), navigation to the first tab's "
+    print(f"start-up (the app, `bash workbook.sh app`), navigation to the first tab's "
           f"figures: {app_times[0] / 1000:.1f} s opened as the server starts (a fresh cache)"
           + (f", then {statistics.median(warm) / 1000:.1f} s (median of {len(warm)}; min {warm[0] / 1000:.1f}, "
              f"max {warm[-1] / 1000:.1f}) each {APP_REFILL_S} s after the last" if warm else ""), flush=True)

@@ -123,8 +123,8 @@ def voila(target: Path, env: dict, cwd: Path) -> Server:
 def app(env: dict) -> Server:
     """The Voila app as `bash workbook.sh app` starts it (from the repository, with its voila.json).
 
-    Ready when it serves a static file: a request for the page itself would take the kernel that voila.json
-    has it run ahead of the first reader (the preheated kernel)."""
+    Ready when it serves a static file: a request for the page itself would run the app in a kernel that no
+    page uses (and, with Voila's preheated kernel, take the one kept for the first reader)."""
     port, token = free_port(), secrets.token_hex(16)
     return Server(["bash", str(ROOT / "workbook.sh"), "app", "--no-browser", f"--port={port}",
                    "--Voila.ip=127.0.0.1", f"--token={token}"], env, ROOT, port, token,

@@ -340,8 +340,7 @@ class FlutterFigure:
         self.ax_g.set_xlim(0, state.speeds[-1])
         self.ax_w.set_xlim(0, state.speeds[-1])
         self.legend_locus = self.ax_locus.legend(loc="best", fontsize=legend_points(self.ax_locus, self.animated, 8))
-        # over the loci: "best" on a static figure; on a live one `draw_layer` places it among the roots
-        # (`_place_clear`) and draws it with the loci, animated
+        # "best" on a static figure; on a live one `draw_layer` places it (`_place_clear`) and draws it
         self.legend_locus.set_animated(self.animated)
         m = state.pk.shape[1]
         for n, line in enumerate(self.pk_lines):
