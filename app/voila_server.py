@@ -1,4 +1,5 @@
-"""The app's server (`bash workbook.sh app`): Voila as it is, less one traceback in its log.
+"""The app's server (`bash workbook.sh app`): Voila as it is, less one traceback in its log, and with
+its preheated kernels counted active from the moment a page takes one.
 
 When a reader closes the page while its kernel is still sending, jupyter_server hands the message to
 tornado's `WebSocketHandler.write_message` without awaiting what that returns; the closed socket fails
@@ -10,6 +11,13 @@ exceptions of that logger included, is logged as before.
 
     python app/voila_server.py [voila's arguments]
 
+With `preheat_kernel` (voila.json), Voila keeps a kernel that has run the app ready for the next
+reader, and keeps the idle culler off it only while it is in the pool.  A page that takes a kernel
+which waited there longer than `cull_idle_timeout` is sent the rendered page, and until it connects
+(a second or more on a busy machine) the kernel is idle, unconnected and long inactive: the next cull
+tick ended it, and the page found "The model for kernel id ... does not exist".  `FreshFromPool` marks
+the kernel active when a page takes it, as its own page's first message would.
+
 It runs outside the package (the server needs none of it) and takes its own folder off the path, where
 `jupyter/` holds the app's template, not a module.
 """
@@ -18,11 +26,12 @@ from __future__ import annotations
 
 import logging
 import sys
+from datetime import datetime, timezone
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 
-__all__ = ["ClosedPageFilter", "install", "main"]
+__all__ = ["ClosedPageFilter", "install", "fresh_from_pool", "main"]
 
 #: The messages asyncio's default exception handler gives an exception nobody retrieved.
 UNRETRIEVED = ("Task exception was never retrieved", "Future exception was never retrieved")
@@ -49,13 +58,38 @@ def install() -> ClosedPageFilter:
     return new
 
 
+def fresh_from_pool(factory):
+    """Voila's kernel-manager factory (`voila_kernel_manager_factory`), whose preheating managers mark a
+    pooled kernel active when a page takes it (the module's docstring says why)."""
+    def make(base_class, preheat_kernel, *args, **kwargs):
+        manager = factory(base_class, preheat_kernel, *args, **kwargs)
+        if not preheat_kernel:
+            return manager
+
+        class FreshFromPool(manager):
+            async def get_rendered_notebook(self, *args, **kwargs):
+                taken = await super().get_rendered_notebook(*args, **kwargs)
+                kernel_id = taken[-1]
+                if kernel_id in self:
+                    self.get_kernel(kernel_id).last_activity = datetime.now(timezone.utc)
+                return taken
+
+        return FreshFromPool
+
+    make.factory = factory
+    return make
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Voila with `ClosedPageFilter` on the asyncio logger; argv: Voila's arguments (default: the command
-    line's)."""
+    """Voila with `ClosedPageFilter` on the asyncio logger and its pooled kernels `fresh_from_pool`; argv:
+    Voila's arguments (default: the command line's)."""
     install()
     sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != HERE]
+    import voila.app
     from voila.app import Voila
 
+    if not hasattr(voila.app.voila_kernel_manager_factory, "factory"):
+        voila.app.voila_kernel_manager_factory = fresh_from_pool(voila.app.voila_kernel_manager_factory)
     Voila.launch_instance(argv=sys.argv[1:] if argv is None else argv)
     return 0
 

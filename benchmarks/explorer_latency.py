@@ -16,8 +16,9 @@ and the spread of each, and their ratio.
 Then each control of the explorer and of the flutter explorer, used `--controls` times (alternating
 between two values), from the input event (a key, a click, a dropdown's change) to both canvases
 drawn anew, side by side with that explorer's own slider (issue 27's goal: every control within 2x
-the slider); and the start-up, from the page's navigation to both canvases drawn, once with the
-server just started and once more (its cache warm).  Last, the app as `bash workbook.sh app` serves it
+the slider); and the start-up, from the page's navigation to both figures shown (as the stills the explorers
+show until their canvases are live, or live) and to both canvases drawn live, once with the server just
+started and once more (its cache warm).  Last, the app as `bash workbook.sh app` serves it
 (with its voila.json): the first page opened as the server starts, with a fresh cache, then `--app`
 more, each a while after the one before; and notebook 08 in JupyterLab, from Run All to the explorer's
 figures, with the moments its cell and the last cell have run.
@@ -52,9 +53,10 @@ CELLS = {
         "    plt.show()\n"),
 }
 
-# Timestamps in the page: keydowns, draws onto a live canvas, decoded new <img> elements.
+# Timestamps in the page: keydowns, draws onto a live canvas, decoded new <img> elements (and, for the stills
+# the explorers show until their canvases are live, which figure: [time, index]).
 PROBE = """
-window.__aw = {keys: [], draws: [], imgs: []};
+window.__aw = {keys: [], draws: [], imgs: [], stills: []};
 for (const kind of ['keydown', 'click', 'change']) {
     document.addEventListener(kind, () => window.__aw.keys.push(performance.now()), true);
 }
@@ -70,7 +72,11 @@ CanvasRenderingContext2D.prototype.drawImage = function (...args) {
 new MutationObserver(records => {
     for (const r of records) for (const n of r.addedNodes) {
         const imgs = n.tagName === 'IMG' ? [n] : (n.querySelectorAll ? Array.from(n.querySelectorAll('img')) : []);
-        for (const img of imgs) img.decode().then(() => window.__aw.imgs.push(performance.now()), () => {});
+        for (const img of imgs) img.decode().then(() => {
+            const t = performance.now(), still = img.closest('.aw-still');
+            window.__aw.imgs.push(t);
+            if (still) window.__aw.stills.push([t, Array.from(document.querySelectorAll('.aw-still')).indexOf(still)]);
+        }, () => {});
     }
 }).observe(document, {childList: true, subtree: true});
 """
@@ -185,16 +191,27 @@ def control_times(page, act, uses: int) -> list:
     return times
 
 
-def start_up(browser, url: str) -> float:
-    """Milliseconds from the page's navigation to the first two canvases drawn (the app: its first tab)."""
+def shown_and_live(page, t0: float = 0) -> tuple:
+    """Once both live canvases have drawn after t0 (page time, ms): when both figures were on the screen, as a
+    still or live, and when both were live, in ms of page time."""
+    page.wait_for_function(f"() => [0, 1].every(i => window.__aw.draws.some(d => d[1] === i && d[0] > {t0}))",
+                           timeout=300_000)
+    return tuple(page.evaluate(
+        f"() => {{ const first = (list, i) => Math.min(...list.filter(d => d[1] === i && d[0] > {t0}).map(d => d[0]));"
+        f" const live = [0, 1].map(i => first(window.__aw.draws, i));"
+        f" const shown = [0, 1].map(i => Math.min(live[i], first(window.__aw.stills, i)));"
+        f" return [Math.max(...shown), Math.max(...live)]; }}"))
+
+
+def start_up(browser, url: str) -> tuple:
+    """Milliseconds from the page's navigation to both figures shown (a still or live) and to both canvases
+    drawn live (the app: its first tab)."""
     page = browser.new_page(viewport={"width": 1366, "height": 900})
     page.add_init_script(PROBE)
     page.goto(url, timeout=300_000)
-    page.wait_for_function("() => [0, 1].every(i => window.__aw.draws.some(d => d[1] === i))", timeout=300_000)
-    t = page.evaluate("() => { const first = {}; for (const [t, i] of window.__aw.draws) if (!(i in first))"
-                      " first[i] = t; return Math.max(first[0], first[1]); }")
+    times = shown_and_live(page)
     page.close()
-    return t
+    return times
 
 
 #: Seconds between two visits of the app (with Voila's preheated kernel, as voila.json may set, the next kernel
@@ -234,8 +251,9 @@ new MutationObserver(() => {
 
 def lab_run_all(browser, runs: int) -> list:
     """Notebook 08 in JupyterLab (a copy, a fresh cache): seconds from "Run All Cells" to the explorer's two
-    canvases drawn, the first time (cold: the kernel started with the notebook, the lattice computed) and
-    `runs` more times on a restarted, idle kernel (warm: nothing imported yet, the cache filled)."""
+    figures shown and to its canvases drawn live, the first time (cold: the kernel started with the notebook,
+    the lattice computed) and `runs` more times on a restarted, idle kernel (warm: nothing imported yet, the
+    cache filled)."""
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
         shutil.copytree(ROOT / "notebooks", root / "notebooks")
@@ -262,19 +280,16 @@ def lab_run_all(browser, runs: int) -> list:
                     page.wait_for_timeout(8000)
                 page.get_by_role("menuitem", name=re.compile(r"^Run$")).click()
                 item = page.get_by_role("menuitem", name=re.compile(r"^Run All Cells"))
-                page.evaluate("() => { window.__aw.draws = []; window.__cells = []; }")
+                page.evaluate("() => { window.__aw.draws = []; window.__aw.stills = []; window.__cells = []; }")
                 item.click()
                 t0 = page.evaluate("() => performance.now()")
-                # the explorer's canvases: the first two of the page's live figures, drawn after the click
-                page.wait_for_function(f"() => [0, 1].every(i => window.__aw.draws.some(d => d[1] === i"
-                                       f" && d[0] > {t0}))", timeout=300_000)
-                t = page.evaluate(f"() => Math.max(...[0, 1].map(i => Math.min(...window.__aw.draws"
-                                  f".filter(d => d[1] === i && d[0] > {t0}).map(d => d[0]))))")
+                # the explorer's figures: the first two of the page's, shown and drawn live after the click
+                shown, live = shown_and_live(page, t0)
                 page.wait_for_timeout(5000)      # the rest of the notebook runs on
                 # the explorer is notebook 08's second code cell; the last numbered cell ends the run
                 cells = page.evaluate("() => window.__cells")
                 ran = [c[0] for c in cells if c[0] > t0 and c[1] >= 2][:1] + [max(c[0] for c in cells)]
-                times.append(((t - t0) / 1000, *((c - t0) / 1000 for c in ran)))
+                times.append(tuple((t - t0) / 1000 for t in (shown, live, *ran)))
             page.close()
         finally:
             server.stop()
@@ -359,30 +374,33 @@ def report_voila(results, startup, controls) -> None:
     ratio = statistics.median(results["explorer"]) / statistics.median(results["common"])
     print(f"ratio explorer / common way: {ratio:.2f}")
     for kind, (first, again) in startup.items():
-        print(f"start-up ({kind} notebook), navigation to both figures: {first / 1000:.1f} s the first time "
-              f"(a fresh cache unless AEROWORKBOOK_CACHE is set), {again / 1000:.1f} s the second (warm cache)")
+        print(f"start-up ({kind} notebook), navigation to both figures shown: {first[0] / 1000:.1f} s the first "
+              f"time (a fresh cache unless AEROWORKBOOK_CACHE is set), {again[0] / 1000:.1f} s the second (warm "
+              f"cache); live: {first[1] / 1000:.1f} s and {again[1] / 1000:.1f} s")
     if controls:
         report_controls(controls)
     sys.stdout.flush()
 
 
 def report_app(app_times) -> None:
-    warm = sorted(app_times[1:])
-    print(f"start-up (the app, `bash workbook.sh app`), navigation to the first tab's "
-          f"figures: {app_times[0] / 1000:.1f} s opened as the server starts (a fresh cache)"
-          + (f", then {statistics.median(warm) / 1000:.1f} s (median of {len(warm)}; min {warm[0] / 1000:.1f}, "
-             f"max {warm[-1] / 1000:.1f}) each {APP_REFILL_S} s after the last" if warm else ""), flush=True)
+    """app_times: (shown, live) in ms for each visit, the first with the server just started."""
+    for n, what in enumerate(("shown (a still or live)", "live")):
+        warm = sorted(t[n] for t in app_times[1:])
+        print(f"start-up (the app, `bash workbook.sh app`), navigation to the first tab's figures {what}: "
+              f"{app_times[0][n] / 1000:.1f} s opened as the server starts (a fresh cache)"
+              + (f", then {statistics.median(warm) / 1000:.1f} s (median of {len(warm)}; min {warm[0] / 1000:.1f}, "
+                 f"max {warm[-1] / 1000:.1f}) each {APP_REFILL_S} s after the last" if warm else ""), flush=True)
 
 
 def report_lab(lab_times) -> None:
-    """lab_times: (figures, explorer's cell run, last cell run) in seconds from Run All, for each run."""
+    """lab_times: (figures shown, live, explorer's cell run, last cell run) in seconds from Run All, each run."""
     def run(t):
-        return f"{t[0]:.1f} s (its cell had run at {t[1]:.1f} s, the last cell at {t[2]:.1f} s)"
-    print("notebook 08 in JupyterLab, Run All to the explorer's figures: " + run(lab_times[0])
+        return f"{t[0]:.1f} s, live at {t[1]:.1f} s (its cell had run at {t[2]:.1f} s, the last cell at {t[3]:.1f} s)"
+    print("notebook 08 in JupyterLab, Run All to the explorer's figures shown: " + run(lab_times[0])
           + " the first time (the kernel started with the notebook, a fresh cache)"
           + "".join(f"; then {run(t)} on a restarted kernel, the cache warm" for t in lab_times[1:]), flush=True)
-    print("  (ipympl draws a canvas when the page asks; the page's first requests wait in the kernel's queue behind "
-          "every cell Run All has sent)", flush=True)
+    print("  (the stills come with the explorer's cell; ipympl draws a canvas live when the page asks, and the "
+          "page's first requests wait in the kernel's queue behind every cell Run All has sent)", flush=True)
 
 
 if __name__ == "__main__":

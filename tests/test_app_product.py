@@ -299,3 +299,81 @@ def test_app_is_served_with_the_filter():
     script = (ROOT / "workbook.sh").read_text()
     app = script[script.index("    app)"):script.index(";;", script.index("    app)"))]
     assert "app/voila_server.py" in app and "bin/voila\"" not in app, app
+
+
+# ------------------------------------------------------------------ the preheated kernel and the culler
+
+def _voila_server():
+    spec = importlib.util.spec_from_file_location("voila_server", ROOT / "app" / "voila_server.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _culled_after_taking(fresh: bool) -> list:
+    """Voila's own preheating kernel manager over jupyter_server's, with one pooled kernel that ran the app
+    100 s ago (longer than the 45 s cull); a page takes it and, before it connects, the culler's tick comes.
+    Returns the kernels the culler shut down.  Only the kernel itself is a stand-in (nothing is started)."""
+    import asyncio
+    from concurrent.futures import ThreadPoolExecutor
+    from datetime import datetime, timedelta, timezone
+    from types import SimpleNamespace
+
+    from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
+    from traitlets import Unicode
+    from traitlets.config import Configurable
+    from voila.voila_kernel_manager import voila_kernel_manager_factory
+
+    factory = _voila_server().fresh_from_pool(voila_kernel_manager_factory) if fresh else voila_kernel_manager_factory
+    shut = []
+
+    class Manager(factory(AsyncMappingKernelManager, True, 1)):
+        def fill_if_needed(self, *args, **kwargs):     # no new kernel for the pool: nothing is started here
+            pass
+
+        async def shutdown_kernel(self, kernel_id, *args, **kwargs):
+            shut.append(kernel_id)
+
+    class Parent(Configurable):
+        root_dir = Unicode(str(ROOT / "app"))
+        notebook_path = Unicode(None, allow_none=True)
+
+    async def run():
+        manager = Manager(parent=Parent(), cull_idle_timeout=45)
+        kernel = SimpleNamespace(execution_state="idle", kernel_name="python3",
+                                 kernel_spec=SimpleNamespace(metadata={}),
+                                 last_activity=datetime.now(timezone.utc) - timedelta(seconds=100))
+        manager._kernels["k1"] = kernel
+        pooled = asyncio.get_running_loop().create_future()
+        pooled.set_result({"kernel_id": "k1", "task": None, "renderer": SimpleNamespace(stop_generator=False,
+                                                                                        rendered_cache=[])})
+        manager._pools["explorer.ipynb"] = [pooled]
+        await manager.cull_kernel_if_idle("k1")            # in the pool: Voila keeps the culler off it
+        assert shut == []
+        *_, kernel_id = await manager.get_rendered_notebook("explorer.ipynb")
+        assert kernel_id == "k1"
+        await manager.cull_kernel_if_idle("k1")            # taken by a page that has not connected yet
+        return shut
+
+    with ThreadPoolExecutor(1) as thread:           # its own event loop (the browser tests keep one here)
+        return thread.submit(asyncio.run, run()).result()
+
+
+def test_a_kernel_taken_from_the_pool_is_not_culled_before_its_page_connects():
+    """Voila keeps the culler off a preheated kernel only while it sits in the pool: one that waited there
+    longer than cull_idle_timeout was culled between a page taking it and connecting ("The model for kernel
+    id ... does not exist").  The app's server marks it active when it is taken."""
+    assert _culled_after_taking(fresh=False) == ["k1"]      # Voila alone: the race the browser tests met
+    assert _culled_after_taking(fresh=True) == []
+
+
+def test_app_keeps_a_preheated_kernel_and_wraps_voilas_factory_once():
+    config = json.loads((ROOT / "voila.json").read_text())
+    assert config["VoilaConfiguration"] == {"preheat_kernel": True, "default_pool_size": 1}
+    server = _voila_server()
+    def factory(base, preheat, *args, **kwargs):
+        return base
+
+    wrapped = server.fresh_from_pool(factory)
+    assert wrapped(dict, False) is dict                     # without preheating, Voila's class as it is
+    assert wrapped.factory is factory

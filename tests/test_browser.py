@@ -6,6 +6,7 @@ touched.  AEROWORKBOOK_UPDATE_SCREENSHOT=1 also writes the README's screenshot.
 """
 
 import contextlib
+import json
 import os
 import re
 import shutil
@@ -485,5 +486,64 @@ def test_jupyterlab_keeps_the_inline_backend_folds_solutions_and_leaves_the_canv
         assert page.evaluate("() => Array.from(document.querySelectorAll('details.aw-folded'))"
                              ".every(d => !d.open && d.querySelector('pre').textContent.includes('Correct.'))")
         leaves_the_canvas(page)
+    finally:
+        page.close()
+
+
+#: A JavaScript function: for each of the explorer's figures, [still's box, canvas's box, pixels that differ
+#: between the still and the live canvas, pixels] (the boxes as [x, y, width, height] in CSS pixels).
+STILL_AND_CANVAS = f"""() => Array.from(document.querySelectorAll('{EXPLORER} .aw-stack')).map(stack => {{
+    const img = stack.querySelector('.aw-still img');
+    const canvas = stack.querySelector('.jupyter-matplotlib-canvas-div canvas');
+    const box = el => {{ const r = el.getBoundingClientRect(); return [r.x, r.y, r.width, r.height]; }};
+    if (!canvas.width) {{ return [box(img), box(canvas), null, 0]; }}
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width; copy.height = canvas.height;
+    const context = copy.getContext('2d');
+    context.drawImage(img, 0, 0, canvas.width, canvas.height);
+    const a = context.getImageData(0, 0, copy.width, copy.height).data;
+    const b = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+    let differ = 0;
+    for (let i = 0; i < a.length; i += 4) {{
+        if (a[i] !== b[i] || a[i + 1] !== b[i + 1] || a[i + 2] !== b[i + 2]) {{ differ++; }}
+    }}
+    return [box(img), box(canvas), differ, a.length / 4];
+}})"""
+
+
+def test_run_all_shows_stills_until_the_canvases_are_live(served, lab, browser):
+    """On Run All the canvases' first requests wait in the kernel's queue behind the cells still to run: the
+    explorer shows a still of each figure meanwhile, at the size of the figure, and the live figure covers
+    it exactly, pixel for pixel (device pixel ratio 1)."""
+    root, _ = served
+    cells = ["import aeroworkbook as aw\n\naw.widgets.explorer()", "import time\n\ntime.sleep(8)"]
+    (root / "notebooks" / "stills.ipynb").write_text(json.dumps({
+        "cells": [{"cell_type": "code", "execution_count": None, "metadata": {}, "outputs": [], "source": c}
+                  for c in cells],
+        "metadata": {"kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"}},
+        "nbformat": 4, "nbformat_minor": 5}))
+    page = new_page(browser, 1400, 1000)
+    try:
+        visit(page, lab.url("/lab/tree/stills.ipynb") + "&reset")
+        page.wait_for_selector(".jp-Notebook", timeout=120_000)
+        try:
+            page.locator(".jp-Dialog .jp-mod-accept").click(timeout=5_000)
+        except sync_api.TimeoutError:
+            pass
+        page.wait_for_function("() => !!document.querySelector('.jp-Notebook-ExecutionIndicator,"
+                               " .jp-Toolbar-kernelStatus')", timeout=60_000)
+        page.get_by_role("menuitem", name=re.compile(r"^Run$")).click()
+        page.get_by_role("menuitem", name=re.compile(r"^Run All Cells")).click()
+        page.wait_for_function(f"() => {{ const s = document.querySelectorAll('{EXPLORER} .aw-still img');"
+                               f" return s.length === 2 && Array.from(s).every(i => i.complete && i.naturalWidth); }}",
+                               timeout=180_000)
+        early = page.evaluate(STILL_AND_CANVAS)            # the second cell sleeps: nothing live yet
+        assert [e[0][2:] for e in early] == [[420, 390], [480, 390]], early
+        assert all(e[2] is None for e in early), f"a canvas was live before the sleeping cell ended: {early}"
+        page.wait_for_function(f"() => new Set(({FIGURES})().split(' ')).size === 2", timeout=120_000)
+        wait_until_settled(page)
+        for still, canvas, differ, pixels in page.evaluate(STILL_AND_CANVAS):
+            assert still == pytest.approx(canvas, abs=0.5), (still, canvas)
+            assert pixels > 0 and differ == 0, f"{differ} of {pixels} pixels of the live figure differ from its still"
     finally:
         page.close()

@@ -854,3 +854,37 @@ def test_the_speed_sliders_own_rounding_draws_nothing():
     assert calls == []
     box.controls["U"].value = 2.01
     assert calls == [2.01]
+
+
+@pytest.mark.parametrize("make", [W.explorer, W.flutter_explorer])
+def test_each_live_figure_comes_with_a_still_of_its_first_frame(make):
+    """Issue 27: on Run All in JupyterLab a canvas gets its first frame only after the notebook's last cell
+    (its requests wait in the kernel's queue).  Each figure comes with a still meanwhile: a PNG at the
+    figure's size with the very pixels of a full draw of the first state, decorative to a screen reader.
+    `still=False` (the app) gives the canvas alone; anything but a bool is refused, naming `still`."""
+    import base64
+    import io
+    import re
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from PIL import Image
+
+    def stacks(box):
+        return [c for row in box.children for c in getattr(row, "children", ()) if "aw-stack" in c._dom_classes]
+
+    box = make()
+    assert [s.children[-1] for s in stacks(box)] == [f.canvas for f in box.figures]
+    for stack, fig in zip(stacks(box), box.figures):
+        still = stack.children[0]
+        assert "aw-still" in still._dom_classes
+        found = re.fullmatch(r'<img alt="" width="(\d+)" height="(\d+)" src="data:image/png;base64,([A-Za-z0-9+/=]+)">',
+                             still.value)
+        assert found, still.value[:120]
+        picture = np.asarray(Image.open(io.BytesIO(base64.b64decode(found[3]))))
+        assert (int(found[1]), int(found[2])) == fig.canvas.get_width_height() == picture.shape[1::-1]
+        FigureCanvasAgg.draw(fig.canvas)
+        assert np.array_equal(picture, _pixels(fig))
+    assert all(len(s.children) == 1 for s in stacks(make(still=False)))
+    for bad in ("yes", None, 2):
+        with pytest.raises(TypeError, match="still"):
+            make(still=bad)

@@ -1,6 +1,7 @@
 """The explorers' live canvases: matplotlib figures on ipympl canvas widgets that send whole frames, the
-CSS that lets them shrink to a narrow output area, redraws over a saved background (`Blitter`) and one
-update at a time (`Serial`).  ipympl is imported without making it pyplot's backend.
+CSS that lets them shrink to a narrow output area, a still of each figure's first frame shown until its
+canvas is live (`live_row`), redraws over a saved background (`Blitter`) and one update at a time
+(`Serial`).  ipympl is imported without making it pyplot's backend.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from ..core import validation as _v
 from ..core.errors import ArgumentTypeError
 
 __all__ = ["PANEL_PX", "PANEL_SHAPES", "live_figure", "fit_css", "CONTRAST_CSS", "contrast_css", "accessibility_html",
-           "live_panels", "Blitter", "Serial"]
+           "live_panels", "still_html", "live_row", "Blitter", "Serial"]
 
 #: Figure size of each live panel, in pixels (dpi 100): two side by side fit 1366 px; in a narrower
 #: output area they stack, and shrink to its width where it is narrower than a panel (`fit_css`).
@@ -124,11 +125,24 @@ def fit_css() -> str:
              " .aw-live .jupyter-matplotlib-canvas-container { max-width: 100%; min-width: 0; }",
              ".aw-live .jupyter-matplotlib-canvas-container { overflow: hidden; }",
              ".aw-live .jupyter-matplotlib-canvas-div { max-width: calc(100% - 4px); height: auto !important; }",
-             ".aw-live .jupyter-matplotlib-canvas-div canvas { width: 100% !important; height: 100% !important; }"]
+             ".aw-live .jupyter-matplotlib-canvas-div canvas { width: 100% !important; height: 100% !important; }",
+             # A live figure over its still (`live_row`): both in one grid cell, the canvas on top.
+             ".aw-live .widget-box.aw-stack { display: grid; grid-template-columns: minmax(0, auto); max-width: 100%;"
+             " min-width: 0; flex: 0 1 auto; }",
+             ".aw-live .aw-stack > * { grid-area: 1 / 1; align-self: start; justify-self: start; }",
+             ".aw-live .aw-stack > .jupyter-matplotlib { z-index: 1; }",
+             ".aw-live .aw-stack > .aw-still { margin: 0; padding: 0; min-width: 0; max-width: 100%; height: auto;"
+             " line-height: 0; }",
+             f".aw-live .aw-still img {{ display: block; margin: {STILL_MARGIN_PX}px; max-width: calc(100% -"
+             f" {2 * STILL_MARGIN_PX}px); height: auto; }}"]
     for name, (width, height) in PANEL_SHAPES.items():
         rules.append(f".aw-live .{name} .jupyter-matplotlib-canvas-div {{ aspect-ratio: {width} / {height}; }}")
     return "<style>" + "\n".join(rules) + "</style>"
 
+
+#: Where ipympl puts a canvas in its widget (the widget's margin, 2 px, and the canvas's own, 2 px): a still
+#: sits there too, so that the live figure covers it exactly.
+STILL_MARGIN_PX = 4
 
 #: The two panel shapes of the live explorers (CSS class: width, height in pixels).
 PANEL_SHAPES = {"aw-panel-narrow": PANEL_PX, "aw-panel-wide": (PANEL_PX[0] + 60, PANEL_PX[1])}
@@ -224,6 +238,56 @@ def live_panels(names=("", "")):
     page = fit_css() + contrast_css() + accessibility_html(dict(zip(PANEL_SHAPES, names)))
     return figures, w.HTML(page, layout=w.Layout(display="none"))
 
+
+
+def still_html(fig) -> str:
+    """The figure as it is now, an <img> to show until its live canvas has a frame (`live_row`).
+
+    Drawn here by Agg, on the figure's own canvas, without sending a frame: before the page says the canvas
+    is `initialized`, a frame sent would break its start-up.  The image is decorative to a screen reader
+    (the canvas carries the figure's name) and has the figure's size in CSS pixels (on a screen of device
+    pixel ratio 2 it is blurred until the live frame comes)."""
+    import base64
+    import io
+
+    import numpy as np
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from PIL import Image
+
+    if not isinstance(fig, Figure) or not isinstance(fig.canvas, FigureCanvasAgg):
+        raise ArgumentTypeError(f"fig must be a matplotlib Figure on an Agg canvas (from live_figure); got "
+                                f"{_v.show(fig)}")
+    FigureCanvasAgg.draw(fig.canvas)
+    with io.BytesIO() as png:
+        Image.fromarray(np.asarray(fig.canvas.buffer_rgba())).save(png, format="png")
+        data = base64.b64encode(png.getvalue()).decode("ascii")
+    width, height = fig.canvas.get_width_height()
+    return f'<img alt="" width="{width}" height="{height}" src="data:image/png;base64,{data}">'
+
+
+def live_row(figures, page, still: bool = True):
+    """The live figures in a row that wraps, each over a still of its first frame (`still_html`) if `still`,
+    and the page's widget from `live_panels`.  Call it once the figures are drawn as they first appear.
+
+    A canvas shows nothing until the page has asked the kernel for a frame, and on Run All in JupyterLab
+    those requests wait behind every cell still to run: the still shows the figure meanwhile, and the
+    live frame, drawn over it in the same place, replaces it.  Where the kernel is idle when the page
+    asks (a Voila app: it runs the notebook before it sends the widgets), the live frame comes about
+    0.1 s after the widgets, and a still would only add its drawing to the start-up."""
+    import ipywidgets as w
+
+    still = _v.flag("still", still)
+    stacks = []
+    for fig in figures:
+        children = [fig.canvas]
+        if still:
+            children.insert(0, w.HTML(still_html(fig)))
+            children[0].add_class("aw-still")
+        stack = w.Box(children)
+        stack.add_class("aw-stack")
+        stacks.append(stack)
+    return w.HBox([*stacks, page], layout=w.Layout(flex_flow="row wrap"))
 
 
 class Blitter:

@@ -18,7 +18,7 @@ from ..core.aerodata import AeroData
 from ..core.errors import ArgumentTypeError, ArgumentValueError
 from ..core.realization import check_order, max_order
 from . import plotting
-from .canvas import Blitter, Serial, live_panels
+from .canvas import Blitter, Serial, live_panels, live_row
 from .figures import ExplorerFigure, FlutterFigure, draw_flutter_state, draw_state
 from .flutter_state import (
     DEFAULT_SYSTEM,
@@ -102,12 +102,16 @@ def _p_max(data: AeroData) -> int:
     return max(max_order(data.n_markov, False), max_order(data.n_markov, True)) + 1
 
 
-def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, element=(0, 0)):
-    """The explorer widget: controls on top, the live figures and the pole table below, updated in place."""
+def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, element=(0, 0), still: bool = True):
+    """The explorer widget: controls on top, the live figures and the pole table below, updated in place.
+
+    still: show a picture of each figure until its canvas is live (`canvas.live_row`; on Run All in
+    JupyterLab the canvases come after the notebook's last cell); the app turns it off."""
     import ipywidgets as w
 
     data = source_data(source)
     p, static, element = check_order(p), validation.flag("static", static), check_element(element, data.m)
+    still = validation.flag("still", still)
     if p > _p_max(data):
         raise ArgumentValueError(f"p must be at most {_p_max(data)} for {source!r}; got {p}")
     c_p = slider("order p", 0, _p_max(data), p, continuous_update=True)
@@ -160,7 +164,7 @@ def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, ele
     update()
     row = w.Layout(display="flex", flex_flow="row wrap", align_items="center", grid_gap="4px 16px")
     controls = w.HBox([c_p, c_static, c_source, c_element], layout=row)
-    figures = w.HBox([fig_poles.canvas, fig_bode.canvas, css], layout=w.Layout(flex_flow="row wrap"))
+    figures = live_row((fig_poles, fig_bode), css, still)
     box = _placeholder_box([controls, summary, figures, bode_text, table], PLACEHOLDER)
     box.add_class("aw-explorer")
     box.add_class("aw-live")
@@ -221,16 +225,18 @@ def _flutter_controls(spec: FlutterSystem, U, p, static) -> tuple:
     return U, p, validation.flag("static", static)
 
 
-def flutter_explorer(system: str = DEFAULT_SYSTEM, U: float = 2.0, p: int = 2, static: bool = True):
+def flutter_explorer(system: str = DEFAULT_SYSTEM, U: float = 2.0, p: int = 2, static: bool = True,
+                     still: bool = True):
     """The flutter explorer: sliders for the speed, the section's mass ratio, frequency ratio and elastic
     axis, the order p and the static condition; the root locus with the current speed marked, V-g and
     V-omega of p-k beside the state equation's roots, and each flutter speed.  Updated in place.
 
-    system: a name of FLUTTER_SYSTEMS ("section" or "wing")."""
+    system: a name of FLUTTER_SYSTEMS ("section" or "wing"); still: as for `explorer`."""
     import ipywidgets as w
 
     spec = flutter_system(system)
     U, p, static = _flutter_controls(spec, U, p, static)
+    still = validation.flag("still", still)
     style = {"description_width": "initial"}
 
     def narrow():         # one Layout each: the section's sliders are hidden on their own
@@ -293,7 +299,7 @@ def flutter_explorer(system: str = DEFAULT_SYSTEM, U: float = 2.0, p: int = 2, s
     update()
     row = w.Layout(display="flex", flex_flow="row wrap", align_items="center", grid_gap="4px 16px")
     controls = w.HBox([c_system, c_U, c_p, c_static, c_mu, c_sigma, c_a], layout=row)
-    figures = w.HBox([fig_locus.canvas, fig_vg.canvas, css], layout=w.Layout(flex_flow="row wrap"))
+    figures = live_row((fig_locus, fig_vg), css, still)
     box = _placeholder_box([controls, structure, summary, figures], FLUTTER_PLACEHOLDER)
     box.add_class("aw-flutter")
     box.add_class("aw-live")
