@@ -8,7 +8,8 @@
 #   bash workbook.sh variants [NAME...] [-- PYTEST-ARGS]   the unit tests and strict nbval under settings that
 #                              stand for other machines, each with a fresh cache: threads-1, threads-2, prescott,
 #                              no-x86-v3 (default: all four; see README, "Every machine")
-#   bash workbook.sh execute [NOTEBOOK...]   re-execute every notebook (or the ones named) in place
+#   bash workbook.sh execute [NOTEBOOK...]   re-execute every notebook (or the ones named) in place (keeping no
+#                              widget state: JupyterLab does not restore it, and the explorers show their text)
 #   bash workbook.sh student DIR   write the student edition to DIR: the notebooks without their solution cells
 #                              (DIR new or empty, outside the repository; 'student --force DIR' writes into a
 #                              folder that has files, keeping those it replaces in DIR/backup-TIME/)
@@ -229,7 +230,8 @@ case "$cmd" in
         if [ $# -gt 0 ]; then notebooks=("$@"); else mapfile -t notebooks < <(ls notebooks/[0-9][0-9]-*.ipynb); fi
         MPLBACKEND=module://matplotlib_inline.backend_inline \
             "$VENV/bin/jupyter" nbconvert --to notebook --execute --inplace \
-            --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.kernel_name=python3 "${notebooks[@]}" ;;
+            --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.kernel_name=python3 \
+            --ExecutePreprocessor.store_widget_state=False "${notebooks[@]}" ;;
     student)
         student "$@" ;;
     book)

@@ -41,9 +41,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 from browser_support import CHROMIUM, ROOT, app, environment, jupyterlab, launch, voila  # noqa: E402
 
+# In Voila as in the app (app/explorer.ipynb): without stills, which Voila has no use for.
 CELLS = {
-    "explorer": "import aeroworkbook as aw\n\naw.widgets.explorer()",
-    "flutter": "import aeroworkbook as aw\n\naw.widgets.flutter_explorer()",
+    "explorer": "import aeroworkbook as aw\n\naw.widgets.explorer(still=False)",
+    "flutter": "import aeroworkbook as aw\n\naw.widgets.flutter_explorer(still=False)",
     "common": (
         "import matplotlib.pyplot as plt\nimport ipywidgets as w\nimport aeroworkbook as aw\n\n"
         "aw.plotting.use_style()\n\n\n"

@@ -99,6 +99,9 @@ def test_notebooks_are_committed_executed():
         code = [c for c in nb["cells"] if c["cell_type"] == "code" and "".join(c["source"]).strip()]
         assert all(c.get("execution_count") for c in code), f"{path.name} has unexecuted cells"
         assert nb["metadata"]["kernelspec"]["name"] == "python3", f"{path.name}: use the plain python3 kernel"
+        # JupyterLab does not restore saved widget state (the explorers show their text until run), and the
+        # explorers' stills would make it 100 kB a notebook: `bash workbook.sh execute` keeps none
+        assert "widgets" not in nb["metadata"], f"{path.name} carries saved widget state"
 
 
 def test_package_data_is_shipped():
