@@ -31,7 +31,7 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 
-__all__ = ["ClosedPageFilter", "install", "fresh_from_pool", "main"]
+__all__ = ["ClosedPageFilter", "install", "fresh_from_pool", "install_pool_fix", "main"]
 
 #: The messages asyncio's default exception handler gives an exception nobody retrieved.
 UNRETRIEVED = ("Task exception was never retrieved", "Future exception was never retrieved")
@@ -80,16 +80,23 @@ def fresh_from_pool(factory):
     return make
 
 
+def install_pool_fix():
+    """Put `fresh_from_pool` around the kernel-manager factory that Voila's app calls (once) and return it."""
+    import voila.app
+
+    if not hasattr(voila.app.voila_kernel_manager_factory, "factory"):
+        voila.app.voila_kernel_manager_factory = fresh_from_pool(voila.app.voila_kernel_manager_factory)
+    return voila.app.voila_kernel_manager_factory
+
+
 def main(argv: list[str] | None = None) -> int:
     """Voila with `ClosedPageFilter` on the asyncio logger and its pooled kernels `fresh_from_pool`; argv:
     Voila's arguments (default: the command line's)."""
     install()
     sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != HERE]
-    import voila.app
+    install_pool_fix()
     from voila.app import Voila
 
-    if not hasattr(voila.app.voila_kernel_manager_factory, "factory"):
-        voila.app.voila_kernel_manager_factory = fresh_from_pool(voila.app.voila_kernel_manager_factory)
     Voila.launch_instance(argv=sys.argv[1:] if argv is None else argv)
     return 0
 

@@ -367,13 +367,24 @@ def test_a_kernel_taken_from_the_pool_is_not_culled_before_its_page_connects():
     assert _culled_after_taking(fresh=True) == []
 
 
-def test_app_keeps_a_preheated_kernel_and_wraps_voilas_factory_once():
+def test_app_keeps_a_preheated_kernel_and_wraps_voilas_factory_once(monkeypatch):
+    """voila.json keeps one preheated kernel; the app's server wraps the factory that Voila's app calls, once,
+    and hands Voila's own class through where nothing is preheated."""
+    import voila.app
+    from voila.voila_kernel_manager import voila_kernel_manager_factory
+
     config = json.loads((ROOT / "voila.json").read_text())
     assert config["VoilaConfiguration"] == {"preheat_kernel": True, "default_pool_size": 1}
+    monkeypatch.setattr(voila.app, "voila_kernel_manager_factory", voila_kernel_manager_factory)
     server = _voila_server()
-    def factory(base, preheat, *args, **kwargs):
-        return base
-
-    wrapped = server.fresh_from_pool(factory)
-    assert wrapped(dict, False) is dict                     # without preheating, Voila's class as it is
-    assert wrapped.factory is factory
+    wrapped = server.install_pool_fix()
+    assert voila.app.voila_kernel_manager_factory is wrapped and wrapped.factory is voila_kernel_manager_factory
+    assert server.install_pool_fix() is wrapped                     # once only
+    assert wrapped(dict, True, 1).__mro__[1].__name__ == "VoilaKernelManager"
+    assert wrapped(dict, False, 1).__name__ == "NormalKernelManager"    # without preheating, as Voila makes it
+    with pytest.raises(SystemExit):                                 # main installs it before Voila starts
+        monkeypatch.setattr(voila.app, "voila_kernel_manager_factory", voila_kernel_manager_factory)
+        monkeypatch.setattr(server, "install", lambda: None)
+        monkeypatch.setattr(voila.app.Voila, "launch_instance", lambda **_: sys.exit(0))
+        server.main([])
+    assert voila.app.voila_kernel_manager_factory.factory is voila_kernel_manager_factory

@@ -5,7 +5,9 @@ installs both.  The notebooks are served from a temporary copy, so the committed
 touched.  AEROWORKBOOK_UPDATE_SCREENSHOT=1 also writes the README's screenshot.
 """
 
+import base64
 import contextlib
+import io
 import json
 import os
 import re
@@ -13,8 +15,10 @@ import shutil
 import time
 
 import browser_support
+import numpy as np
 import pytest
 from browser_support import CANVAS_SIGNATURE, CHROMIUM, ROOT, environment, jupyterlab, launch, visit
+from PIL import Image
 
 EXPLORER = ".aw-explorer"
 FIGURES = CANVAS_SIGNATURE.replace("SCOPE", EXPLORER)
@@ -516,7 +520,7 @@ def test_run_all_shows_stills_until_the_canvases_are_live(served, lab, browser):
     explorer shows a still of each figure meanwhile, at the size of the figure, and the live figure covers
     it exactly, pixel for pixel (device pixel ratio 1)."""
     root, _ = served
-    cells = ["import aeroworkbook as aw\n\naw.widgets.explorer()", "import time\n\ntime.sleep(8)"]
+    cells = ["import aeroworkbook as aw\n\naw.widgets.explorer()", "import time\n\ntime.sleep(10)"]
     (root / "notebooks" / "stills.ipynb").write_text(json.dumps({
         "cells": [{"cell_type": "code", "execution_count": None, "metadata": {}, "outputs": [], "source": c}
                   for c in cells],
@@ -540,6 +544,16 @@ def test_run_all_shows_stills_until_the_canvases_are_live(served, lab, browser):
         early = page.evaluate(STILL_AND_CANVAS)            # the second cell sleeps: nothing live yet
         assert [e[0][2:] for e in early] == [[420, 390], [480, 390]], early
         assert all(e[2] is None for e in early), f"a canvas was live before the sleeping cell ended: {early}"
+        # what the reader sees there is the still, pixel for pixel (nothing covers it)
+        page.locator(f"{EXPLORER} .aw-stack").first.scroll_into_view_if_needed()
+        for n, stack in enumerate(page.locator(f"{EXPLORER} .aw-stack").all()):
+            img = stack.locator(".aw-still img")
+            seen = np.asarray(Image.open(io.BytesIO(img.screenshot())).convert("RGB"))
+            url = img.get_attribute("src")
+            still = np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",", 1)[1]))).convert("RGB"))
+            h, w = still.shape[:2]            # an element's shot takes in a row or column it covers in part
+            assert any(np.array_equal(seen[dy:dy + h, dx:dx + w], still) for dy in (0, 1) for dx in (0, 1)), (
+                f"figure {n}: what is seen ({seen.shape}) is not its still {still.shape}")
         page.wait_for_function(f"() => new Set(({FIGURES})().split(' ')).size === 2", timeout=120_000)
         wait_until_settled(page)
         for still, canvas, differ, pixels in page.evaluate(STILL_AND_CANVAS):

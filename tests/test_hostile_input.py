@@ -819,6 +819,19 @@ def test_live_canvases_name_their_bad_arguments():
         canvas.Blitter("x", print)
     with pytest.raises(TypeError, match="draw_dynamic"):
         canvas.Blitter(canvas.live_figure(420, 390), 3)
+    from matplotlib.figure import Figure
+
+    with pytest.raises(TypeError, match="fig"):
+        canvas.still_html("a figure")
+    figures, page = canvas.live_panels()
+    blitter = canvas.Blitter(figures[0], lambda fig: None)
+    for blitters in (None, [], "ab", [figures[0]], [blitter, Figure()]):
+        with pytest.raises(TypeError, match="blitters"):
+            canvas.live_row(blitters, page)
+    with pytest.raises(TypeError, match="page"):
+        canvas.live_row([blitter], "page")
+    with pytest.raises(TypeError, match="still"):
+        canvas.live_row([blitter], page, still="no")
 
 
 # issue 23 in the ui modules: the explorers' helpers, figures, widgets and canvases

@@ -884,7 +884,36 @@ def test_each_live_figure_comes_with_a_still_of_its_first_frame(make):
         assert (int(found[1]), int(found[2])) == fig.canvas.get_width_height() == picture.shape[1::-1]
         FigureCanvasAgg.draw(fig.canvas)
         assert np.array_equal(picture, _pixels(fig))
-    assert all(len(s.children) == 1 for s in stacks(make(still=False)))
+    plain = stacks(make(still=False))
+    assert len(plain) == 2 and all(len(s.children) == 1 for s in plain)
     for bad in ("yes", None, 2):
         with pytest.raises(TypeError, match="still"):
             make(still=bad)
+
+
+@pytest.mark.parametrize("make, control, value", [(W.explorer, "p", 2), (W.explorer, "static", True),
+                                                   (W.flutter_explorer, "U", 2.5), (W.flutter_explorer, "p", 1)])
+def test_a_control_set_before_the_canvas_is_live_redraws_the_still_and_sends_no_frame(make, control, value):
+    """A cell that sets an explorer's control during Run All runs before its canvases are live: a frame sent
+    then would break the canvas's start-up (it stays 0 x 0), so none is; the still shows the new state, the
+    pixels of a full draw of it."""
+    import base64
+    import io
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from PIL import Image
+
+    box = make()
+    sent = []
+    for fig in box.figures:
+        fig.canvas.send_binary = lambda data, sent=sent: sent.append(len(data))
+    stills = [c.children[0] for row in box.children for c in getattr(row, "children", ())
+              if "aw-stack" in c._dom_classes]
+    before = [s.value for s in stills]
+    box.controls[control].value = value
+    assert sent == [], f"{len(sent)} frames sent before the page said the canvas is live"
+    assert any(s.value != b for s, b in zip(stills, before)), "the stills still show the first state"
+    for still, fig in zip(stills, box.figures):
+        picture = np.asarray(Image.open(io.BytesIO(base64.b64decode(still.value.split("base64,")[1][:-2]))))
+        FigureCanvasAgg.draw(fig.canvas)
+        assert np.array_equal(picture, _pixels(fig))

@@ -266,24 +266,31 @@ def still_html(fig) -> str:
     return f'<img alt="" width="{width}" height="{height}" src="data:image/png;base64,{data}">'
 
 
-def live_row(figures, page, still: bool = True):
-    """The live figures in a row that wraps, each over a still of its first frame (`still_html`) if `still`,
-    and the page's widget from `live_panels`.  Call it once the figures are drawn as they first appear.
+def live_row(blitters, page, still: bool = True):
+    """The blitters' live figures in a row that wraps, each over a still of it (`still_html`) if `still`,
+    and the page's widget from `live_panels`.  Call it once the figures' artists show the first state.
 
     A canvas shows nothing until the page has asked the kernel for a frame, and on Run All in JupyterLab
-    those requests wait behind every cell still to run: the still shows the figure meanwhile, and the
-    live frame, drawn over it in the same place, replaces it.  Where the kernel is idle when the page
-    asks (a Voila app: it runs the notebook before it sends the widgets), the live frame comes about
-    0.1 s after the widgets, and a still would only add its drawing to the start-up."""
+    those requests wait behind every cell still to run: the still shows the figure meanwhile (drawn anew
+    by its blitter on every update until then), and the live frame, drawn over it in the same place,
+    replaces it.  Where the kernel is idle when the page asks (a Voila app: it runs the notebook before
+    it sends the widgets), the live frame comes about 0.1 s after the widgets, and a still would only add
+    its drawing to the start-up."""
     import ipywidgets as w
 
+    if isinstance(blitters, (str, bytes)) or not isinstance(blitters, (tuple, list)) or not blitters or not all(
+            isinstance(b, Blitter) for b in blitters):
+        raise ArgumentTypeError(f"blitters must be a list of Blitter, one per live figure; got {_v.show(blitters)}")
+    if not isinstance(page, w.Widget):
+        raise ArgumentTypeError(f"page must be the widget from live_panels; got {_v.show(page)}")
     still = _v.flag("still", still)
     stacks = []
-    for fig in figures:
-        children = [fig.canvas]
+    for blitter in blitters:
+        children = [blitter.fig.canvas]
         if still:
-            children.insert(0, w.HTML(still_html(fig)))
-            children[0].add_class("aw-still")
+            blitter.still = w.HTML(still_html(blitter.fig))
+            blitter.still.add_class("aw-still")
+            children.insert(0, blitter.still)
         stack = w.Box(children)
         stack.add_class("aw-stack")
         stacks.append(stack)
@@ -319,6 +326,7 @@ class Blitter:
                                         f" got {_v.show(f)}")
         self.fig, self.draw_dynamic, self.key, self.draw_layer = fig, draw_dynamic, key, draw_layer
         self.background = self.layered = None
+        self.still = None         # the still shown until the canvas is live (set by live_row)
         self._kept: dict = {}
         fig.canvas.mpl_connect("draw_event", self._on_draw)
 
@@ -352,8 +360,11 @@ class Blitter:
         # front end to ask back for a draw, and the front end ignores that request while it waits for
         # an earlier frame.  Before it is there (it says `initialized`), a frame sent would break its
         # start-up (the canvas stays 0 x 0), so the draw waits for it.
+        # Meanwhile the still, if there is one, shows each new state.
         canvas = self.fig.canvas
         if getattr(canvas, "syncing_data_url", True):
+            if self.still is not None:
+                self.still.value = still_html(self.fig)
             canvas.draw_idle()
         else:
             canvas.draw()
@@ -381,7 +392,8 @@ class Blitter:
                     return
             self._draw()
             return
-        if self.layered is None or not self._blit(self.layered, layer=False):
+        live = not getattr(self.fig.canvas, "syncing_data_url", True)
+        if not live or self.layered is None or not self._blit(self.layered, layer=False):
             self._draw()
 
 

@@ -164,7 +164,8 @@ def explorer(source: str = DEFAULT_SOURCE, p: int = 1, static: bool = False, ele
     update()
     row = w.Layout(display="flex", flex_flow="row wrap", align_items="center", grid_gap="4px 16px")
     controls = w.HBox([c_p, c_static, c_source, c_element], layout=row)
-    figures = live_row((fig_poles, fig_bode), css, still)
+    with serial:
+        figures = live_row(blitters, css, still)
     box = _placeholder_box([controls, summary, figures, bode_text, table], PLACEHOLDER)
     box.add_class("aw-explorer")
     box.add_class("aw-live")
@@ -299,7 +300,8 @@ def flutter_explorer(system: str = DEFAULT_SYSTEM, U: float = 2.0, p: int = 2, s
     update()
     row = w.Layout(display="flex", flex_flow="row wrap", align_items="center", grid_gap="4px 16px")
     controls = w.HBox([c_system, c_U, c_p, c_static, c_mu, c_sigma, c_a], layout=row)
-    figures = live_row((fig_locus, fig_vg), css, still)
+    with serial:
+        figures = live_row(blitters, css, still)
     box = _placeholder_box([controls, structure, summary, figures], FLUTTER_PLACEHOLDER)
     box.add_class("aw-flutter")
     box.add_class("aw-live")
