@@ -484,3 +484,22 @@ def test_uncached_harmonic_and_steady_are_read_only():
                 vlm.steady(foil, modes), vlm.steady_pressure(foil, modes)):
         with pytest.raises(ValueError, match="read-only"):
             arr.flat[0] = 0.0
+
+
+@pytest.mark.parametrize("wall", [True, False])
+def test_ring_table_is_the_biot_savart_law_of_each_ring_bit_for_bit(wall):
+    """The ring table shares each corner's unit vector between the two segments that meet there and drops
+    the product by each segment's zero component: the same numbers, bit for bit (the cache and every
+    printed digit unchanged), as the four segments of each ring (and of its image) summed one by one."""
+    from aeroworkbook.producers.vlm.lattice import segment_w
+
+    lat = vlm.RectangularWing(chord=2.0, semispan=6.0, nc=4, ns=5, wall=wall)
+    offsets = np.arange(-12, 4)
+    xp = (offsets[:, None, None] + 0.5) * lat.dx
+    yp = lat.y_centres[None, :, None]
+    plain = np.zeros((offsets.size, lat.ns, lat.ns))
+    for y1, y2 in lat._ring_spans():
+        x1, x2 = 0.0, lat.dx
+        plain += (segment_w(xp, yp, x1, y1, x1, y2) + segment_w(xp, yp, x1, y2, x2, y2)
+                  + segment_w(xp, yp, x2, y2, x2, y1) + segment_w(xp, yp, x2, y1, x1, y1))
+    assert np.array_equal(lat.ring_table(offsets), plain)

@@ -46,6 +46,21 @@ def segment_w(xp, yp, xa, ya, xb, yb):
     return dot / (_4PI * cross)
 
 
+def _corner(rx, ry):
+    """(r, r / |r|) from a point to a corner of a ring: what `segment_w` computes for each end of a segment."""
+    n = np.hypot(rx, ry)
+    return (rx, ry), (rx / n, ry / n)
+
+
+def _side_w(a, b, axis: int, length):
+    """`segment_w` of a segment from corner a to corner b (from `_corner`) along x (axis 0) or y (axis 1),
+    `length` its signed length along that axis."""
+    (r1x, r1y), e1 = a
+    (r2x, r2y), e2 = b
+    cross = r1x * r2y - r1y * r2x
+    return length * (e1[axis] - e2[axis]) / (_4PI * cross)
+
+
 def semi_infinite_w(xp, yp, xa, ya):
     """Upward velocity at (xp, yp, 0) of a unit vortex from (xa, ya, 0) to x = +infinity along +x."""
     dx, dy = xp - xa, yp - ya
@@ -253,9 +268,14 @@ class RectangularWing(_TableLattice):
         out = np.zeros((offsets.size, self.ns, self.ns))
         x1, x2 = 0.0, self.dx
         for y1, y2 in self._ring_spans():
-            # Leading edge along +y, side at y2 along +x, trailing edge along -y, side at y1 along -x.
-            out += (segment_w(xp, yp, x1, y1, x1, y2) + segment_w(xp, yp, x1, y2, x2, y2)
-                    + segment_w(xp, yp, x2, y2, x2, y1) + segment_w(xp, yp, x2, y1, x1, y1))
+            # Leading edge along +y, side at y2 along +x, trailing edge along -y, side at y1 along -x:
+            # `segment_w` of each, with the unit vectors to each corner computed once for the two segments
+            # that meet there, and without the product by the zero component of each segment (the same
+            # numbers, bit for bit, in half the time).
+            rx, ry = (xp - x1, xp - x2), (yp - y1, yp - y2)
+            corners = [_corner(rx[a], ry[b]) for a, b in ((0, 0), (0, 1), (1, 1), (1, 0))]
+            out += (_side_w(corners[0], corners[1], 1, y2 - y1) + _side_w(corners[1], corners[2], 0, x2 - x1)
+                    + _side_w(corners[2], corners[3], 1, y1 - y2) + _side_w(corners[3], corners[0], 0, x1 - x2))
         return out
 
     def strip_table(self, offsets) -> np.ndarray:
