@@ -321,7 +321,7 @@ def _culled_after_taking(fresh: bool) -> list:
 
     from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
     from traitlets import Unicode
-    from traitlets.config import Configurable
+    from traitlets.config import Config, Configurable
     from voila.voila_kernel_manager import voila_kernel_manager_factory
 
     factory = _voila_server().fresh_from_pool(voila_kernel_manager_factory) if fresh else voila_kernel_manager_factory
@@ -339,7 +339,9 @@ def _culled_after_taking(fresh: bool) -> list:
         notebook_path = Unicode(None, allow_none=True)
 
     async def run():
-        manager = Manager(parent=Parent(), cull_idle_timeout=45)
+        manager = Manager(parent=Parent(), config=Config(json.loads((ROOT / "voila.json").read_text())))
+        # voila.json reaches the app's manager: its cull, and the pool's refill after a page takes a kernel
+        assert (manager.cull_idle_timeout, manager.fill_delay) == (45, 10)
         kernel = SimpleNamespace(execution_state="idle", kernel_name="python3",
                                  kernel_spec=SimpleNamespace(metadata={}),
                                  last_activity=datetime.now(timezone.utc) - timedelta(seconds=100))
@@ -375,6 +377,7 @@ def test_app_keeps_a_preheated_kernel_and_wraps_voilas_factory_once(monkeypatch)
 
     config = json.loads((ROOT / "voila.json").read_text())
     assert config["VoilaConfiguration"] == {"preheat_kernel": True, "default_pool_size": 1}
+    assert config["VoilaKernelManager"] == {"fill_delay": 10}
     monkeypatch.setattr(voila.app, "voila_kernel_manager_factory", voila_kernel_manager_factory)
     server = _voila_server()
     wrapped = server.install_pool_fix()
