@@ -406,3 +406,19 @@ def test_speeds_too_large_for_nu_U2_and_no_speeds(section):
     with pytest.raises(ValueError, match="U: nu U"):
         section.flutter_pk(U_max=1e300, n_scan=10)
     assert section.pk_locus(section.theodorsen, []).shape == (0, 2)
+
+
+def test_the_state_equations_sweep_is_the_roots_at_each_speed_bit_for_bit(section):
+    """The sweep solves every speed's state matrix in one stack (`_state_space_many`): the same numbers, bit
+    for bit, as `state_space_roots` at each speed, for the section and the wing (three modes, static
+    condition), and a search that refines between the scan's speeds on the same roots."""
+    wing = aw.example.structure()
+    with pytest.warns(aw.IllConditionedWarning):
+        wing_model = aw.build_model(aw.example.data(), 1)
+    for system, model in ((section, section.aero_model(2)), (section, section.aero_model(1, static=True)),
+                          (wing, wing_model)):
+        speeds, locus, search = aw.flutter.state_space_sweep(system, model, U_max=6.0, n_scan=121)
+        assert locus.shape == (121, 2 * system.M.shape[0] + model.order)
+        assert np.array_equal(locus, np.array([system.state_space_roots(model, U) for U in speeds]))
+        assert search == system.flutter_state_space(model, U_max=6.0, n_scan=121)
+    assert section.state_space_locus(section.aero_model(2), []).shape == (0, 4 + section.aero_model(2).order)

@@ -163,9 +163,10 @@ class ModalSystem(_Immutable):
         return U * np.linalg.eigvals(state_matrix(model, self.M, nu=self.nu, stiffness=self.K / U**2))
 
     def state_space_locus(self, model, speeds) -> np.ndarray:
-        """The state equation's eigenvalues (len(speeds), 2m + N) at each speed."""
+        """The state equation's eigenvalues (len(speeds), 2m + N) at each speed: `state_space_roots` at each,
+        all solved at once (`_state_space_many`)."""
         check_model(model, m=self.M.shape[0])
-        return np.array([self.state_space_roots(model, U) for U in _speeds(speeds)])
+        return _state_space_many(self, model, _speeds(speeds))
 
     def flutter_state_space(self, model, U_max: float = 6.0, n_scan: int = 121) -> FlutterResult:
         """The lowest U where an oscillatory root of the state equation crosses into Re > 0 (NoFlutter,
@@ -260,8 +261,8 @@ def state_space_sweep(system: ModalSystem, model, U_max: float = 6.0, n_scan: in
         raise ArgumentTypeError(f"system must be a ModalSystem; got {_v.show(system)}")
     check_model(model, m=system.M.shape[0])
     speeds = _scan(U_max, n_scan)
-    roots = _solved_once(lambda U: system.state_space_roots(model, U))
-    locus = np.array([roots(U) for U in speeds])
+    locus = _state_space_many(system, model, speeds)
+    roots = _solved_once(lambda U: system.state_space_roots(model, U), dict(zip(speeds, locus)))
     if not model.is_stable():
         return speeds, locus, None
     _check_structure(system.M, system.K)
@@ -408,9 +409,25 @@ def _speeds(speeds) -> np.ndarray:
     return speeds
 
 
-def _solved_once(roots_of_U):
-    """roots_of_U, remembering each speed's roots (a sweep asks for the scan's speeds twice)."""
-    solved = {}
+def _state_space_many(system, model, speeds) -> np.ndarray:
+    """`system.state_space_roots(model, U)` at each of `speeds` (checked positive), (n, 2m + N): the state
+    matrix is built and checked once (`state_matrix`), its one block that depends on U is solved for
+    every speed in one call, and all the eigenvalue problems in one call: the same numbers, bit for bit
+    (LAPACK solves each matrix of a stack as it solves one), about ten times faster."""
+    m, N = system.M.shape[0], model.order
+    if speeds.size == 0:
+        return np.empty((0, 2 * m + N), complex)
+    A = state_matrix(model, system.M, nu=system.nu, stiffness=system.K / speeds[0]**2)
+    stack = np.repeat(A[None], speeds.size, axis=0)
+    Mt = system.M - system.nu * model.A2
+    stack[:, m:2 * m, :m] = np.linalg.solve(Mt, -(system.K / (speeds**2)[:, None, None] - system.nu * model.A0))
+    return speeds[:, None] * np.linalg.eigvals(stack)
+
+
+def _solved_once(roots_of_U, solved=None):
+    """roots_of_U, remembering each speed's roots (a sweep asks for the scan's speeds twice); solved: the
+    roots already known, {speed: roots}."""
+    solved = {} if solved is None else solved
 
     def roots(U):
         if U not in solved:
