@@ -274,7 +274,7 @@ def live_row(blitters, page, still: bool = True):
     those requests wait behind every cell still to run: the still shows the figure meanwhile (drawn anew
     by its blitter on every update until then), and the live frame, drawn over it in the same place,
     replaces it.  Where the kernel is idle when the page asks (a Voila app: it runs the notebook before
-    it sends the widgets), the live frame comes about 0.1 s after the widgets, and a still would only add
+    it sends the widgets), the live frame comes 0.1-0.2 s after the widgets, and a still would only add
     its drawing to the start-up."""
     import ipywidgets as w
 
