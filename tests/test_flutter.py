@@ -422,3 +422,16 @@ def test_the_state_equations_sweep_is_the_roots_at_each_speed_bit_for_bit(sectio
         assert np.array_equal(locus, np.array([system.state_space_roots(model, U) for U in speeds]))
         assert search == system.flutter_state_space(model, U_max=6.0, n_scan=121)
     assert section.state_space_locus(section.aero_model(2), []).shape == (0, 4 + section.aero_model(2).order)
+
+
+def test_state_matrix_of_a_stack_of_stiffnesses_is_each_one_bit_for_bit(section):
+    """`state_matrix` with n stiffness matrices gives the n state matrices one call each would give; any
+    other shape is refused, naming the stiffness matrix."""
+    model = section.aero_model(2)
+    stiffnesses = section.K / np.array([0.5, 1.5, 2.5])[:, None, None] ** 2
+    stack = aw.aeroelastic.state_matrix(model, section.M, nu=section.nu, stiffness=stiffnesses)
+    for A, K in zip(stack, stiffnesses):
+        assert np.array_equal(A, aw.aeroelastic.state_matrix(model, section.M, nu=section.nu, stiffness=K))
+    for bad in (np.ones((2, 2, 2, 2)), np.ones((3, 3)), np.ones(2)):
+        with pytest.raises(ValueError, match="stiffness matrix"):
+            aw.aeroelastic.state_matrix(model, section.M, nu=section.nu, stiffness=bad)

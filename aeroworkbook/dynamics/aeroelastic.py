@@ -20,7 +20,9 @@ __all__ = ["state_matrix"]
 
 
 def state_matrix(model, masses, k_modes=None, nu: float = 0.0, stiffness=None) -> np.ndarray:
-    """A of x' = A x, x = (q, q', z), from Eqs. (2) and (15); shape (2m + N, 2m + N).
+    """A of x' = A x, x = (q, q', z), from Eqs. (2) and (15); shape (2m + N, 2m + N), or (n, 2m + N, 2m + N)
+    for a stack of n stiffness matrices (a speed sweep: checked and built once, only K's block solved
+    for each, the same numbers as one call per stiffness).
 
     masses: the generalized masses m_i (Eq. 3), or a full m x m mass matrix (coupled coordinates,
     e.g. the typical section); k_modes: the reduced natural frequencies k_i = omega_i b / V (then
@@ -47,8 +49,9 @@ def state_matrix(model, masses, k_modes=None, nu: float = 0.0, stiffness=None) -
         K = np.diag(np.diag(M) * k_modes**2)
     else:
         K = _v.real_array("stiffness", stiffness)
-        if K.shape != (m, m):
-            raise ArgumentValueError(f"the stiffness matrix must be {m} x {m}; got shape {K.shape}")
+        if K.ndim not in (2, 3) or K.shape[-2:] != (m, m):
+            raise ArgumentValueError(f"the stiffness matrix must be {m} x {m} (or a stack of them, n x {m} x {m}); "
+                                     f"got shape {K.shape}")
     nu = _v.number("nu", nu)
     if nu < 0:
         raise ArgumentValueError(f"nu must be a non-negative mass ratio; got {nu!r}")
@@ -60,12 +63,12 @@ def state_matrix(model, masses, k_modes=None, nu: float = 0.0, stiffness=None) -
                          f"nu = {nu:g}): x' = A x does not exist, as q'' is not determined. Check the masses "
                          "(the virtual mass -nu A2 cancels them) or nu")
     N = model.order
-    A = np.zeros((2 * m + N, 2 * m + N))
-    A[:m, m:2 * m] = np.eye(m)
-    A[m:2 * m, :m] = np.linalg.solve(Mt, -(K - nu * model.A0))
-    A[m:2 * m, m:2 * m] = np.linalg.solve(Mt, nu * model.A1)
+    A = np.zeros(K.shape[:-2] + (2 * m + N, 2 * m + N))
+    A[..., :m, m:2 * m] = np.eye(m)
+    A[..., m:2 * m, :m] = np.linalg.solve(Mt, -(K - nu * model.A0))
+    A[..., m:2 * m, m:2 * m] = np.linalg.solve(Mt, nu * model.A1)
     if N:
-        A[m:2 * m, 2 * m:] = np.linalg.solve(Mt, nu * model.H)
-        A[2 * m:, :m] = model.G
-        A[2 * m:, 2 * m:] = model.F
+        A[..., m:2 * m, 2 * m:] = np.linalg.solve(Mt, nu * model.H)
+        A[..., 2 * m:, :m] = model.G
+        A[..., 2 * m:, 2 * m:] = model.F
     return A

@@ -410,17 +410,13 @@ def _speeds(speeds) -> np.ndarray:
 
 
 def _state_space_many(system, model, speeds) -> np.ndarray:
-    """`system.state_space_roots(model, U)` at each of `speeds` (checked positive), (n, 2m + N): the state
-    matrix is built and checked once (`state_matrix`), its one block that depends on U is solved for
-    every speed in one call, and all the eigenvalue problems in one call: the same numbers, bit for bit
-    (LAPACK solves each matrix of a stack as it solves one), about ten times faster."""
-    m, N = system.M.shape[0], model.order
+    """`system.state_space_roots(model, U)` at each of `speeds` (checked positive), (n, 2m + N): one stack
+    of state matrices (`state_matrix` with a stiffness for each speed) and its eigenvalues in one call:
+    the same numbers, bit for bit (LAPACK solves each matrix of a stack as it solves one), about ten
+    times faster."""
     if speeds.size == 0:
-        return np.empty((0, 2 * m + N), complex)
-    A = state_matrix(model, system.M, nu=system.nu, stiffness=system.K / speeds[0]**2)
-    stack = np.repeat(A[None], speeds.size, axis=0)
-    Mt = system.M - system.nu * model.A2
-    stack[:, m:2 * m, :m] = np.linalg.solve(Mt, -(system.K / (speeds**2)[:, None, None] - system.nu * model.A0))
+        return np.empty((0, 2 * system.M.shape[0] + model.order), complex)
+    stack = state_matrix(model, system.M, nu=system.nu, stiffness=system.K / (speeds**2)[:, None, None])
     return speeds[:, None] * np.linalg.eigvals(stack)
 
 
