@@ -361,13 +361,12 @@ class Blitter:
         # an earlier frame.  Before it is there (it says `initialized`), a frame sent would break its
         # start-up (the canvas stays 0 x 0), so the draw waits for it.
         # Meanwhile the still, if there is one, shows each new state.
-        canvas = self.fig.canvas
-        if getattr(canvas, "syncing_data_url", True):
+        if self.live:
+            self.fig.canvas.draw()
+        else:
             if self.still is not None:
                 self.still.value = still_html(self.fig)
-            canvas.draw_idle()
-        else:
-            canvas.draw()
+            self.fig.canvas.draw_idle()
 
     def _blit(self, background, layer: bool) -> bool:
         """The animated artists over `background`; False if it no longer fits the canvas."""
@@ -382,18 +381,21 @@ class Blitter:
         self.fig.canvas.blit_whole(self.fig.bbox)
         return True
 
+    @property
+    def live(self) -> bool:
+        """Whether the page has said the canvas is `initialized` (ipympl then stops syncing its data URL)."""
+        return not getattr(self.fig.canvas, "syncing_data_url", True)
+
     def refresh(self, full: bool) -> None:
         if full:
             kept = self._kept.get(self._key()) if self.key is not None else None
-            live = not getattr(self.fig.canvas, "syncing_data_url", True)
-            if kept is not None and live:
+            if kept is not None and self.live:
                 self.background = kept
                 if self._blit(kept, layer=True):
                     return
             self._draw()
             return
-        live = not getattr(self.fig.canvas, "syncing_data_url", True)
-        if not live or self.layered is None or not self._blit(self.layered, layer=False):
+        if not self.live or self.layered is None or not self._blit(self.layered, layer=False):
             self._draw()
 
 
